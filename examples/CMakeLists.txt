@@ -1,0 +1,2 @@
+add_executable(poiseuille_channel poiseuille/poiseuille_channel.cpp)
+target_link_libraries(poiseuille_channel PRIVATE lbm_solver)

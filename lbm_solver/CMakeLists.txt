@@ -1,0 +1,17 @@
+add_library(lbm_solver
+  src/lattice.cpp
+  src/watchdog.cpp
+  src/instantiate_d2q9.cpp
+  src/instantiate_d3q19.cpp
+)
+target_include_directories(lbm_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(lbm_solver PRIVATE -O3)
+if(LBDEM_OPENMP)
+  find_package(OpenMP REQUIRED)
+  target_link_libraries(lbm_solver PUBLIC OpenMP::OpenMP_CXX)
+else()
+  # Keep "#pragma omp simd" (vectorisation hints) without threading.
+  target_compile_options(lbm_solver PRIVATE -fopenmp-simd)
+endif()
+set_target_properties(lbm_solver PROPERTIES POSITION_INDEPENDENT_CODE ON)

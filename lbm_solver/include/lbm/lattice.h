@@ -1,0 +1,162 @@
+// lbm_solver public API: a lattice Boltzmann fluid on a regular grid that a
+// program can drive without any particle engine.
+//
+//   lbm::Config cfg;
+//   cfg.stencil = lbm::Stencil::D2Q9;
+//   cfg.nx = 10; cfg.ny = 101;                   // 101 fluid rows
+//   cfg.faces = lbm::channel_y();                // periodic x, walls at y faces
+//   cfg.tau = 1.1; cfg.body_force = {1e-6, 0, 0};
+//   auto lat = lbm::make_lattice(cfg);
+//   lat->initialise_equilibrium(1.0, {0, 0, 0});
+//   lat->step(20000);
+//   lbm::Fields f = lat->fields();              // rho, u per cell
+//
+// Coordinates (x, y, z) are interior cell indices, 0 <= x < nx; cell centres
+// sit at x + 1/2 in lattice units. Boundaries are half-way bounce-back: a wall
+// face lies on the box face, so a channel of height ny has ny fluid rows.
+//
+// Moving boundaries (particles): flag the covered cells Obstacle, hand the
+// boundary links of the coming step to set_moving_links(), step, then read
+// each link's outgoing population (MovingLink::f_out) to compute the
+// momentum exchange (see momentum_exchange.h). Cell flag changes and
+// populations of single cells (for refilling uncovered cells) are exposed
+// through set_flag(), cell_moments(), read_cell() and write_cell().
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace lbm {
+
+enum class Stencil { D2Q9, D3Q19 };
+enum class Collision { BGK, TRT };
+enum class Precision { Double, Single };
+
+// Cell kinds. Fluid cells collide and stream. Wall and MovingWall cells are
+// static solid cells whose links the lattice finds itself. Obstacle cells are
+// solid cells whose links the caller supplies each step (moving particles).
+enum class CellFlag : std::uint8_t { Fluid = 0, Wall = 1, MovingWall = 2, Obstacle = 3 };
+
+struct FaceBoundary {
+  enum Kind { Periodic, Wall, MovingWall };
+  Kind kind = Periodic;
+  std::array<double, 3> velocity{0.0, 0.0, 0.0};  // for MovingWall, lattice units
+};
+
+// Faces in the order x-, x+, y-, y+, z-, z+.
+using Faces = std::array<FaceBoundary, 6>;
+Faces all_periodic();
+Faces channel_y();  // periodic in x and z, walls on both y faces
+
+struct WatchdogConfig {
+  int interval = 100;        // check every `interval` steps; 0 disables
+  double mach_limit = 0.5;   // |u| / c_s above this is a failure
+};
+
+struct Config {
+  Stencil stencil = Stencil::D2Q9;
+  int nx = 1, ny = 1, nz = 1;  // nz must be 1 for D2Q9
+  Faces faces = all_periodic();
+  double tau = 1.0;  // relaxation time; nu = (tau - 1/2) / 3
+  Collision collision = Collision::BGK;
+  double magic = 3.0 / 16.0;  // TRT magic parameter Lambda
+  std::array<double, 3> body_force{0.0, 0.0, 0.0};  // force density, lattice units
+  Precision precision = Precision::Double;
+  int threads = 0;  // OpenMP threads for the fluid loops; 0 = runtime default
+  WatchdogConfig watchdog;
+};
+
+// Thrown by the watchdog: the step, the cell and the offending quantity.
+struct StabilityError : std::runtime_error {
+  long step;
+  int x, y, z;
+  std::string quantity;
+  double value;
+  StabilityError(long step, int x, int y, int z, std::string quantity, double value,
+                 const std::string& message)
+      : std::runtime_error(message), step(step), x(x), y(y), z(z),
+        quantity(std::move(quantity)), value(value) {}
+};
+
+// A boundary link of a moving body: fluid cell `cell` (from cell_index()),
+// direction `dir` pointing into the solid cell, and the velocity of the body
+// surface at the link. After step(), f_out holds the post-collision
+// population that left the fluid cell along the link; the population that
+// came back is f_out + bounce_back_correction(dir, velocity).
+struct MovingLink {
+  std::int64_t cell;
+  int dir;
+  std::array<double, 3> velocity;
+  double f_out = 0.0;
+};
+
+// Macroscopic fields of the interior cells, index x + nx * (y + ny * z).
+// Solid cells report rho = 1 and u = 0.
+struct Fields {
+  int nx, ny, nz;
+  std::vector<double> rho;
+  std::vector<double> ux, uy, uz;
+  std::size_t index(int x, int y, int z = 0) const {
+    return std::size_t(x) + std::size_t(nx) * (std::size_t(y) + std::size_t(ny) * std::size_t(z));
+  }
+};
+
+struct CellMoments {
+  double rho;
+  std::array<double, 3> u;  // includes the half-force correction
+};
+
+class Lattice {
+ public:
+  virtual ~Lattice() = default;
+
+  virtual const Config& config() const = 0;
+  virtual int q() const = 0;
+  virtual const std::array<int, 3>& velocity(int dir) const = 0;
+  virtual double weight(int dir) const = 0;
+
+  // Geometry.
+  virtual std::int64_t cell_index(int x, int y, int z = 0) const = 0;
+  virtual void set_flag(int x, int y, int z, CellFlag flag) = 0;
+  virtual CellFlag flag(int x, int y, int z = 0) const = 0;
+  // Velocity of a MovingWall cell (lattice units).
+  virtual void set_wall_velocity(int x, int y, int z, std::array<double, 3> u) = 0;
+
+  // State.
+  virtual void initialise_equilibrium(double rho, std::array<double, 3> u) = 0;
+  virtual void set_equilibrium(int x, int y, int z, double rho, std::array<double, 3> u) = 0;
+  virtual CellMoments cell_moments(int x, int y, int z = 0) const = 0;
+  // Populations f_i (unshifted) a cell will collide next step.
+  virtual void read_cell(int x, int y, int z, double f[]) const = 0;
+  virtual void write_cell(int x, int y, int z, const double f[]) = 0;
+  virtual void set_body_force(std::array<double, 3> force) = 0;
+
+  // Time stepping.
+  virtual void set_moving_links(std::vector<MovingLink>* links) = 0;
+  virtual void step(long n = 1) = 0;
+  virtual long time() const = 0;
+
+  // Output and diagnostics.
+  virtual Fields fields() const = 0;
+  virtual double total_mass() const = 0;
+  virtual std::array<double, 3> total_momentum() const = 0;  // sum_i f_i c_i
+  virtual long fluid_cells() const = 0;
+  // Runs the watchdog check now (also run every watchdog.interval steps).
+  virtual void check_stability() const = 0;
+};
+
+std::unique_ptr<Lattice> make_lattice(const Config& config);
+
+// The correction a moving surface adds to a bounced population:
+// f_opp(i) = f_i^* - 2 w_i rho_0 (c_i . u_b) / c_s^2, rho_0 = 1.
+double bounce_back_correction(const Lattice& lattice, int dir, const std::array<double, 3>& u_b);
+
+const char* to_string(Stencil s);
+const char* to_string(Collision c);
+const char* to_string(Precision p);
+
+}  // namespace lbm

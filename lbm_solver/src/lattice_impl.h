@@ -1,0 +1,427 @@
+// LatticeImpl<L, R>: storage, geometry and time loop of one lattice type and
+// storage precision. The collision operator and the forcing are chosen once
+// per step (a switch outside the cell loop), so each of their combinations
+// runs its own compiled kernel.
+#pragma once
+
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <new>
+#include <unordered_map>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "aa_kernel.h"
+#include "lbm/collision.h"
+#include "lbm/descriptors.h"
+#include "lbm/equilibrium.h"
+#include "lbm/lattice.h"
+#include "link_passes.h"
+#include "padded_grid.h"
+#include "periodic_halo.h"
+#include "watchdog.h"
+
+namespace lbm::detail {
+
+struct FreeDeleter {
+  void operator()(void* p) const { std::free(p); }
+};
+
+template <class L, class R>
+class LatticeImpl final : public Lattice {
+ public:
+  static constexpr int Q = L::Q;
+
+  explicit LatticeImpl(const Config& cfg) : cfg_(cfg), grid_(cfg.nx, cfg.ny, cfg.nz, L::D) {
+    for (int i = 0; i < Q; ++i) offset_[i] = grid_.offset(L::c[i]);
+    threads_ = cfg.threads;
+#ifdef _OPENMP
+    if (threads_ <= 0) threads_ = omp_get_max_threads();
+#else
+    threads_ = 1;
+#endif
+    const std::size_t bytes = std::size_t(grid_.stride) * Q * sizeof(R);
+    void* mem = std::aligned_alloc(64, (bytes + 63) / 64 * 64);
+    if (!mem) throw std::bad_alloc();
+    pops_.reset(static_cast<R*>(mem));
+    flags_.assign(std::size_t(grid_.cells), CellFlag::Fluid);
+    halo_ = build_halo_slots<L>(grid_, cfg_.faces);
+    set_body_force(cfg.body_force);
+    set_ghost_flags();
+    initialise_equilibrium(1.0, {0.0, 0.0, 0.0});
+  }
+
+  const Config& config() const override { return cfg_; }
+  int q() const override { return Q; }
+  const std::array<int, 3>& velocity(int dir) const override { return L::c[dir]; }
+  double weight(int dir) const override { return L::w[dir]; }
+
+  std::int64_t cell_index(int x, int y, int z) const override { return grid_.index(x, y, z); }
+
+  void set_flag(int x, int y, int z, CellFlag flag) override {
+    check_interior(x, y, z, "set_flag");
+    CellFlag& f = flags_[grid_.index(x, y, z)];
+    if (f == flag) return;
+    if (f == CellFlag::Wall || f == CellFlag::MovingWall || flag == CellFlag::Wall ||
+        flag == CellFlag::MovingWall)
+      walls_dirty_ = true;
+    f = flag;
+    geometry_dirty_ = true;
+  }
+  CellFlag flag(int x, int y, int z) const override { return flags_[grid_.index(x, y, z)]; }
+
+  void set_wall_velocity(int x, int y, int z, std::array<double, 3> u) override {
+    check_interior(x, y, z, "set_wall_velocity");
+    wall_velocity_[grid_.index(x, y, z)] = u;
+    walls_dirty_ = true;
+  }
+
+  void initialise_equilibrium(double rho, std::array<double, 3> u) override {
+    R g[Q];
+    const R uu[3] = {R(u[0]), R(u[1]), R(u[2])};
+    for (int i = 0; i < Q; ++i) g[i] = shifted_equilibrium<L, R>(i, R(rho - 1.0), uu);
+    R* p = pops_.get();
+    // Every slot, ghosts included, so nothing uninitialised is ever read.
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (std::int64_t n = 0; n < grid_.stride; ++n)
+      for (int i = 0; i < Q; ++i) p[i * grid_.stride + n] = g[i];
+    time_ = 0;
+  }
+
+  void set_equilibrium(int x, int y, int z, double rho, std::array<double, 3> u) override {
+    double f[Q];
+    for (int i = 0; i < Q; ++i) f[i] = equilibrium<L>(i, rho, u.data());
+    write_cell(x, y, z, f);
+  }
+
+  CellMoments cell_moments(int x, int y, int z) const override {
+    check_interior(x, y, z, "cell_moments");
+    R g[Q];
+    gather(grid_.index(x, y, z), g);
+    return moments_of(g);
+  }
+
+  void read_cell(int x, int y, int z, double f[]) const override {
+    check_interior(x, y, z, "read_cell");
+    R g[Q];
+    gather(grid_.index(x, y, z), g);
+    for (int i = 0; i < Q; ++i) f[i] = double(g[i]) + L::w[i];
+  }
+
+  void write_cell(int x, int y, int z, const double f[]) override {
+    check_interior(x, y, z, "write_cell");
+    R g[Q];
+    for (int i = 0; i < Q; ++i) g[i] = R(f[i] - L::w[i]);
+    scatter(grid_.index(x, y, z), g);
+  }
+
+  void set_body_force(std::array<double, 3> force) override {
+    cfg_.body_force = force;
+    forced_ = force[0] != 0.0 || force[1] != 0.0 || force[2] != 0.0;
+    params_.omega_plus = R(1.0 / cfg_.tau);
+    params_.omega_minus = R(cfg_.collision == Collision::TRT
+                                ? trt_omega_minus(1.0 / cfg_.tau, cfg_.magic)
+                                : 1.0 / cfg_.tau);
+    for (int a = 0; a < 3; ++a) params_.force[a] = R(force[a]);
+  }
+
+  void set_moving_links(std::vector<MovingLink>* links) override { moving_ = links; }
+
+  void step(long n) override {
+    for (long s = 0; s < n; ++s) {
+      ensure_geometry();
+      if (time_ % 2 == 0) {
+        run_kernel<false>();
+        halo_fill_ghosts(pops_.get(), grid_.stride, halo_);
+        link_pass<false>();
+      } else {
+        run_kernel<true>();
+        halo_return_to_images(pops_.get(), grid_.stride, halo_);
+        link_pass<true>();
+      }
+      ++time_;
+      if (cfg_.watchdog.interval > 0 && time_ % cfg_.watchdog.interval == 0) check_stability();
+    }
+  }
+  long time() const override { return time_; }
+
+  Fields fields() const override {
+    Fields out{grid_.nx, grid_.ny, grid_.nz, {}, {}, {}, {}};
+    const std::size_t n = std::size_t(grid_.nx) * grid_.ny * grid_.nz;
+    out.rho.assign(n, 1.0);
+    out.ux.assign(n, 0.0);
+    out.uy.assign(n, 0.0);
+    out.uz.assign(n, 0.0);
+    for (int z = 0; z < grid_.nz; ++z)
+      for (int y = 0; y < grid_.ny; ++y)
+        for (int x = 0; x < grid_.nx; ++x) {
+          const std::int64_t c = grid_.index(x, y, z);
+          if (flags_[c] != CellFlag::Fluid) continue;
+          R g[Q];
+          gather(c, g);
+          const CellMoments m = moments_of(g);
+          const std::size_t k = out.index(x, y, z);
+          out.rho[k] = m.rho;
+          out.ux[k] = m.u[0];
+          out.uy[k] = m.u[1];
+          out.uz[k] = m.u[2];
+        }
+    return out;
+  }
+
+  double total_mass() const override {
+    double m = 0.0;
+    for_each_fluid_cell([&](std::int64_t c) {
+      R g[Q];
+      gather(c, g);
+      for (int i = 0; i < Q; ++i) m += double(g[i]) + L::w[i];
+    });
+    return m;
+  }
+
+  std::array<double, 3> total_momentum() const override {
+    std::array<double, 3> p{0.0, 0.0, 0.0};
+    for_each_fluid_cell([&](std::int64_t c) {
+      R g[Q];
+      gather(c, g);
+      for (int i = 0; i < Q; ++i)
+        for (int a = 0; a < 3; ++a) p[a] += L::c[i][a] * double(g[i]);
+    });
+    return p;
+  }
+
+  long fluid_cells() const override {
+    long n = 0;
+    for_each_fluid_cell([&](std::int64_t) { ++n; });
+    return n;
+  }
+
+  void check_stability() const override {
+    ensure_geometry();
+    // First failing cell in index order, found in parallel.
+    std::int64_t bad_cell = -1;
+    int bad_kind = 0;
+    double bad_value = 0.0;
+    const double mach2_limit = cfg_.watchdog.mach_limit * cfg_.watchdog.mach_limit * cs2;
+    const std::int64_t n_iv = std::int64_t(intervals_.size());
+#pragma omp parallel for schedule(static) num_threads(threads_) if (grid_.cells > 16384)
+    for (std::int64_t k = 0; k < n_iv; ++k) {
+      for (int x = 0; x < intervals_[k].length; ++x) {
+        const std::int64_t c = intervals_[k].start + x;
+        R g[Q];
+        gather(c, g);
+        const CellMoments m = moments_of(g);
+        const double uu = m.u[0] * m.u[0] + m.u[1] * m.u[1] + m.u[2] * m.u[2];
+        int kind = 0;
+        double value = 0.0;
+        if (!std::isfinite(m.rho) || !std::isfinite(uu)) {
+          kind = 1;
+          value = std::isfinite(m.rho) ? uu : m.rho;
+        } else if (m.rho <= 0.0) {
+          kind = 2;
+          value = m.rho;
+        } else if (uu > mach2_limit) {
+          kind = 3;
+          value = std::sqrt(uu / cs2);
+        }
+        if (kind != 0) {
+#pragma omp critical(lbm_watchdog)
+          if (bad_cell < 0 || c < bad_cell) {
+            bad_cell = c;
+            bad_kind = kind;
+            bad_value = value;
+          }
+          break;
+        }
+      }
+    }
+    if (bad_cell >= 0) {
+      int x, y, z;
+      grid_.coords(bad_cell, x, y, z);
+      throw_stability_error(time_, x, y, z, bad_kind, bad_value, cfg_.watchdog.mach_limit);
+    }
+  }
+
+ private:
+  void check_interior(int x, int y, int z, const char* what) const {
+    if (!grid_.interior(x, y, z)) throw_outside(what, x, y, z, grid_.nx, grid_.ny, grid_.nz);
+  }
+
+  // Populations a cell collides at the next step (shifted), parity-aware.
+  void gather(std::int64_t c, R g[]) const {
+    const R* p = pops_.get();
+    const std::int64_t s = grid_.stride;
+    if (time_ % 2 == 0)
+      for (int i = 0; i < Q; ++i) g[i] = p[i * s + c];
+    else
+      for (int i = 0; i < Q; ++i) g[i] = p[opposite(i) * s + c - offset_[i]];
+  }
+  void scatter(std::int64_t c, const R g[]) {
+    R* p = pops_.get();
+    const std::int64_t s = grid_.stride;
+    if (time_ % 2 == 0)
+      for (int i = 0; i < Q; ++i) p[i * s + c] = g[i];
+    else
+      for (int i = 0; i < Q; ++i) p[opposite(i) * s + c - offset_[i]] = g[i];
+  }
+
+  CellMoments moments_of(const R g[]) const {
+    R drho, j[3];
+    shifted_moments<L, R>(g, drho, j);
+    CellMoments m;
+    m.rho = 1.0 + double(drho);
+    for (int a = 0; a < 3; ++a) m.u[a] = (double(j[a]) + 0.5 * cfg_.body_force[a]) / m.rho;
+    return m;
+  }
+
+  // Flag changes are applied lazily, at the next step or query: the fluid
+  // intervals and link lists are caches of the flag field.
+  void ensure_geometry() const {
+    if (geometry_dirty_) const_cast<LatticeImpl*>(this)->rebuild_geometry();
+  }
+
+  template <class F>
+  void for_each_fluid_cell(F&& f) const {
+    ensure_geometry();
+    for (const Interval& iv : intervals_)
+      for (int x = 0; x < iv.length; ++x) f(iv.start + x);
+  }
+
+  template <bool Odd>
+  void run_kernel() {
+    if (cfg_.collision == Collision::BGK) {
+      if (forced_) kernel<BGK<L, R, true>, Odd>();
+      else kernel<BGK<L, R, false>, Odd>();
+    } else {
+      if (forced_) kernel<TRT<L, R, true>, Odd>();
+      else kernel<TRT<L, R, false>, Odd>();
+    }
+  }
+  template <class Coll, bool Odd>
+  void kernel() {
+    aa_stream_collide<L, R, Coll, Odd>(pops_.get(), grid_.stride, offset_, intervals_, params_,
+                                       threads_);
+  }
+
+  template <bool AfterOdd>
+  void link_pass() {
+    R* p = pops_.get();
+    const std::int64_t s = grid_.stride;
+    const std::int64_t n_static = std::int64_t(wall_links_.size());
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n_static > 4096)
+    for (std::int64_t k = 0; k < n_static; ++k) {
+      const StaticLink& l = wall_links_[k];
+      if (flags_[l.cell] != CellFlag::Fluid) continue;
+      bounce_link<L, R, AfterOdd>(p, s, offset_, l.cell, l.dir, l.correction);
+    }
+    if (!moving_) return;
+    for (MovingLink& l : *moving_) {
+      const double corr = moving_surface_correction<L>(l.dir, l.velocity.data());
+      l.f_out = double(bounce_link<L, R, AfterOdd>(p, s, offset_, l.cell, l.dir, corr)) + L::w[l.dir];
+    }
+  }
+
+  // Ghost cells beyond a non-periodic face are walls (moving walls with the
+  // face's velocity); ghost cells beyond periodic faces only mirror their
+  // image's flag, so links across periodic faces are found like any other.
+  void set_ghost_flags() {
+    for (int z = -grid_.pz; z < grid_.nz + grid_.pz; ++z)
+      for (int y = -1; y <= grid_.ny; ++y)
+        for (int x = -1; x <= grid_.nx; ++x) {
+          if (grid_.interior(x, y, z)) continue;
+          const std::int64_t c = grid_.index(x, y, z);
+          int ix, iy, iz;
+          if (periodic_image(grid_, cfg_.faces, x, y, z, ix, iy, iz)) {
+            flags_[c] = flags_[grid_.index(ix, iy, iz)];
+            continue;
+          }
+          const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
+          const int xc[3] = {x, y, z};
+          for (int a = 0; a < 3; ++a) {
+            if (xc[a] >= 0 && xc[a] < n[a]) continue;
+            const FaceBoundary& f = cfg_.faces[2 * a + (xc[a] < 0 ? 0 : 1)];
+            if (f.kind == FaceBoundary::Periodic) continue;
+            flags_[c] = f.kind == FaceBoundary::MovingWall ? CellFlag::MovingWall : CellFlag::Wall;
+            if (f.kind == FaceBoundary::MovingWall) ghost_wall_velocity_[c] = f.velocity;
+            break;
+          }
+        }
+  }
+
+  void rebuild_geometry() {
+    set_ghost_flags();
+    intervals_.clear();
+    for (int z = 0; z < grid_.nz; ++z)
+      for (int y = 0; y < grid_.ny; ++y) {
+        int x = 0;
+        while (x < grid_.nx) {
+          while (x < grid_.nx && flags_[grid_.index(x, y, z)] != CellFlag::Fluid) ++x;
+          const int x0 = x;
+          while (x < grid_.nx && flags_[grid_.index(x, y, z)] == CellFlag::Fluid) ++x;
+          if (x > x0) intervals_.push_back({grid_.index(x0, y, z), std::int32_t(x - x0)});
+        }
+      }
+    if (walls_dirty_) rebuild_wall_links();
+    geometry_dirty_ = false;
+  }
+
+  // Links to static walls from every cell that is or may become fluid
+  // (Fluid or Obstacle); the pass skips those whose cell is not fluid now,
+  // so moving obstacles never force a rebuild.
+  void rebuild_wall_links() {
+    wall_links_.clear();
+    for (int z = 0; z < grid_.nz; ++z)
+      for (int y = 0; y < grid_.ny; ++y)
+        for (int x = 0; x < grid_.nx; ++x) {
+        const std::int64_t c = grid_.index(x, y, z);
+        if (flags_[c] != CellFlag::Fluid && flags_[c] != CellFlag::Obstacle) continue;
+        for (int i = 1; i < Q; ++i) {
+          const std::int64_t t = c + offset_[i];
+          const CellFlag f = flags_[t];
+          if (f != CellFlag::Wall && f != CellFlag::MovingWall) continue;
+          double corr = 0.0;
+          if (f == CellFlag::MovingWall) {
+            const std::array<double, 3> u = wall_velocity_of(t);
+            corr = moving_surface_correction<L>(i, u.data());
+          }
+          wall_links_.push_back({c, i, corr});
+        }
+      }
+    walls_dirty_ = false;
+  }
+
+  std::array<double, 3> wall_velocity_of(std::int64_t t) const {
+    auto it = ghost_wall_velocity_.find(t);
+    if (it != ghost_wall_velocity_.end()) return it->second;
+    int x, y, z;
+    grid_.coords(t, x, y, z);
+    int ix = x, iy = y, iz = z;
+    if (!grid_.interior(x, y, z)) periodic_image(grid_, cfg_.faces, x, y, z, ix, iy, iz);
+    auto jt = wall_velocity_.find(grid_.index(ix, iy, iz));
+    return jt != wall_velocity_.end() ? jt->second : std::array<double, 3>{0.0, 0.0, 0.0};
+  }
+
+  Config cfg_;
+  PaddedGrid grid_;
+  std::int64_t offset_[Q];
+  int threads_ = 1;
+  std::unique_ptr<R[], FreeDeleter> pops_;
+  std::vector<CellFlag> flags_;
+  std::unordered_map<std::int64_t, std::array<double, 3>> wall_velocity_;
+  std::unordered_map<std::int64_t, std::array<double, 3>> ghost_wall_velocity_;
+  std::vector<HaloSlot> halo_;
+  std::vector<Interval> intervals_;
+  std::vector<StaticLink> wall_links_;
+  std::vector<MovingLink>* moving_ = nullptr;
+  CollisionParams<R> params_{};
+  bool forced_ = false;
+  bool geometry_dirty_ = true;
+  bool walls_dirty_ = true;
+  long time_ = 0;
+};
+
+}  // namespace lbm::detail
