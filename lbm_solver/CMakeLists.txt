@@ -1,6 +1,8 @@
 add_library(lbm_solver
   src/lattice.cpp
   src/watchdog.cpp
+  src/particle_mapping.cpp
+  src/cell_refill.cpp
   src/instantiate_d2q9.cpp
   src/instantiate_d3q19.cpp
 )

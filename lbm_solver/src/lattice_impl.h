@@ -21,7 +21,7 @@
 #include "lbm/equilibrium.h"
 #include "lbm/lattice.h"
 #include "link_passes.h"
-#include "padded_grid.h"
+#include "lbm/padded_grid.h"
 #include "periodic_halo.h"
 #include "watchdog.h"
 
@@ -61,6 +61,8 @@ class LatticeImpl final : public Lattice {
   double weight(int dir) const override { return L::w[dir]; }
 
   std::int64_t cell_index(int x, int y, int z) const override { return grid_.index(x, y, z); }
+  const PaddedGrid& grid() const override { return grid_; }
+  const CellFlag* flag_data() const override { return flags_.data(); }
 
   void set_flag(int x, int y, int z, CellFlag flag) override {
     check_interior(x, y, z, "set_flag");

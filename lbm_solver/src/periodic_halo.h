@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "padded_grid.h"
+#include "lbm/padded_grid.h"
 
 namespace lbm::detail {
 

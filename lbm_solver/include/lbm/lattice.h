@@ -30,6 +30,8 @@
 #include <string>
 #include <vector>
 
+#include "lbm/padded_grid.h"
+
 namespace lbm {
 
 enum class Stencil { D2Q9, D3Q19 };
@@ -121,6 +123,10 @@ class Lattice {
 
   // Geometry.
   virtual std::int64_t cell_index(int x, int y, int z = 0) const = 0;
+  // The padded grid behind cell_index() (ghost coordinates -1 and n allowed)
+  // and the flag of every padded cell, for loops that visit many cells.
+  virtual const PaddedGrid& grid() const = 0;
+  virtual const CellFlag* flag_data() const = 0;
   virtual void set_flag(int x, int y, int z, CellFlag flag) = 0;
   virtual CellFlag flag(int x, int y, int z = 0) const = 0;
   // Velocity of a MovingWall cell (lattice units).

@@ -1,4 +1,5 @@
-// Index arithmetic of the padded grid: the interior cells plus one ghost
+// Index arithmetic of the padded grid (public: the particle coupling walks
+// cells with it): the interior cells plus one ghost
 // layer on every face that the lattice's velocities reach (no z layer in 2D).
 // A population moving along c_i from cell n lands in cell n + offset(i).
 #pragma once
@@ -6,9 +7,7 @@
 #include <array>
 #include <cstdint>
 
-#include "lbm/lattice.h"
-
-namespace lbm::detail {
+namespace lbm {
 
 struct PaddedGrid {
   int nx = 0, ny = 0, nz = 0;  // interior size
@@ -47,4 +46,4 @@ struct PaddedGrid {
   }
 };
 
-}  // namespace lbm::detail
+}  // namespace lbm

@@ -1,0 +1,126 @@
+// Resolved particles as moving boundaries (Ladd 1994; Aidun, Lu & Ding 1998).
+//
+// Each LBM step, in order:
+//   coupling.map(particles);   // 1. cells whose centre lies in a particle
+//                              //    become Obstacle, found through each
+//                              //    particle's bounding box only;
+//                              // 2. cell transitions: a covered cell's fluid
+//                              //    momentum goes to its particle, an
+//                              //    uncovered cell is refilled and that
+//                              //    momentum is taken from the particle;
+//                              //    the boundary links are listed per particle
+//   lattice.step();            // 3.-4. collide, stream, moving bounce-back
+//   coupling.collect();        // 5. force and torque per particle: momentum
+//                              //    exchange on its links plus transitions
+//
+// Particles are given in lattice units: positions with cell centres at
+// i + 1/2, velocities in cells per step. A particle near a periodic face (or,
+// under MPI, a rank face) must be passed once per image, each with its own
+// position; every entry gets its own load, and the caller sums the loads of
+// a particle's images (LIGGGHTS does that by reverse communication;
+// periodic_images() and sum_loads_by_tag() do it for standalone programs).
+// In 2D (D2Q9) particles are disks: z is ignored.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "lbm/lattice.h"
+
+namespace lbm {
+
+struct Particle {
+  std::int64_t tag = 0;  // identity across steps; images share it
+  std::array<double, 3> x{0, 0, 0};
+  std::array<double, 3> v{0, 0, 0};
+  std::array<double, 3> omega{0, 0, 0};
+  double radius = 0.0;
+};
+
+// Hydrodynamic impulse of one LBM step (= force in lattice units) and torque
+// about the particle centre.
+struct HydroLoad {
+  std::array<double, 3> force{0, 0, 0};
+  std::array<double, 3> torque{0, 0, 0};
+};
+
+// How a newly uncovered cell is refilled.
+//  Equilibrium: f_eq(rho_n, u_s), with rho_n the mean density of its fluid
+//    neighbours and u_s the particle's surface velocity at the cell centre.
+//  EquilibriumNonEquilibrium: the same equilibrium plus the non-equilibrium
+//    part of the fluid neighbour closest to the outward normal (Caiazzo 2008),
+//    which keeps the local stress and reduces the force jump.
+enum class RefillMethod { Equilibrium, EquilibriumNonEquilibrium };
+
+// How link populations become a force.
+//  Standard (Ladd 1994): dF = c_i (f_out + f_in).
+//  GalileanInvariant (Wen et al. 2014): dF = (c_i - u_b) f_out + (c_i + u_b) f_in.
+enum class MomentumExchange { Standard, GalileanInvariant };
+
+struct CouplingOptions {
+  RefillMethod refill = RefillMethod::Equilibrium;
+  MomentumExchange exchange = MomentumExchange::Standard;
+};
+
+struct CouplingStats {
+  long links = 0;
+  long covered_cells = 0;    // solid cells this step
+  long newly_covered = 0;
+  long newly_uncovered = 0;
+};
+
+class ParticleCoupling {
+ public:
+  ParticleCoupling(Lattice& lattice, CouplingOptions options = {});
+
+  // Steps 1 and 2 for the particles at their current positions and
+  // velocities. The loads of collect() refer to this list, in this order.
+  void map(const std::vector<Particle>& particles);
+  // Step 5, after lattice.step(): one load per particle passed to map().
+  const std::vector<HydroLoad>& collect();
+
+  const CouplingStats& stats() const { return stats_; }
+  const CouplingOptions& options() const { return options_; }
+  // Index into the last map() list of the particle covering a cell, or -1.
+  int owner(int x, int y, int z = 0) const;
+
+ private:
+  struct CellBox {
+    int lo[3], hi[3];
+  };
+  CellBox bounding_box(const Particle& p, bool with_ghosts) const;
+  bool inside(const Particle& p, int x, int y, int z) const;
+  std::array<double, 3> surface_velocity(const Particle& p, const std::array<double, 3>& at) const;
+  std::array<double, 3> cell_centre(int x, int y, int z) const;
+
+  void cover_cells(const std::vector<Particle>& particles);
+  void apply_transitions(const std::vector<Particle>& particles);
+  void refill(std::int64_t cell, int k);  // k = -1: the particle is gone
+  void build_links(const std::vector<Particle>& particles);
+  void add_impulse(int k, const std::array<double, 3>& at, const std::array<double, 3>& impulse);
+
+  Lattice& lattice_;
+  CouplingOptions options_;
+  const PaddedGrid& grid_;
+  int dim_;
+  // owner_[padded cell] = index into particles_ of the covering particle
+  std::vector<std::int32_t> owner_, previous_owner_;
+  std::vector<std::int64_t> covered_, previous_covered_;  // padded indices
+  std::vector<std::int64_t> previous_tags_;
+  std::vector<Particle> particles_;
+  std::vector<MovingLink> links_;
+  std::vector<std::int32_t> link_owner_;
+  std::vector<HydroLoad> transition_loads_, loads_;
+  CouplingStats stats_;
+};
+
+// Periodic images of particles that reach within `margin` cells of a periodic
+// face of the lattice (margin >= radius + 1 covers every cell and link).
+std::vector<Particle> periodic_images(const std::vector<Particle>& particles, const Lattice& lattice);
+// Sums per-entry loads onto one load per distinct tag, in order of first
+// appearance, for a list made by periodic_images().
+std::vector<HydroLoad> sum_loads_by_tag(const std::vector<Particle>& particles,
+                                        const std::vector<HydroLoad>& loads);
+
+}  // namespace lbm

@@ -1,0 +1,29 @@
+// Force on a solid from one bounce-back link (lattice units, per step).
+//
+// Standard (Ladd 1994): the population f_out = f_i^* leaves the fluid cell
+// along c_i and f_in = f_opp(i) comes back, so the solid gains
+//   dF = c_i (f_out + f_in).
+// Galilean invariant (Wen, Zhang, Tu, Wang & Fang 2014, J. Comput. Phys. 266):
+// momentum measured relative to the moving surface u_b,
+//   dF = (c_i - u_b) f_out + (c_i + u_b) f_in,
+// which removes the spurious force a uniformly translating body feels.
+#pragma once
+
+#include <array>
+
+#include "lbm/particles.h"
+
+namespace lbm {
+
+inline std::array<double, 3> link_force(MomentumExchange kind, const std::array<int, 3>& c,
+                                        const std::array<double, 3>& u_b, double f_out,
+                                        double f_in) {
+  std::array<double, 3> dF;
+  for (int a = 0; a < 3; ++a) {
+    dF[a] = c[a] * (f_out + f_in);
+    if (kind == MomentumExchange::GalileanInvariant) dF[a] += u_b[a] * (f_in - f_out);
+  }
+  return dF;
+}
+
+}  // namespace lbm

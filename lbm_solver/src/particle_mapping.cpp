@@ -1,0 +1,221 @@
+// Particle mapping, cell transitions and boundary links (steps 1-2 of an LBM
+// step, see particles.h).
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "lbm/particles.h"
+#include "momentum_exchange.h"
+
+namespace lbm {
+
+ParticleCoupling::ParticleCoupling(Lattice& lattice, CouplingOptions options)
+    : lattice_(lattice),
+      options_(options),
+      grid_(lattice.grid()),
+      dim_(lattice.config().stencil == Stencil::D2Q9 ? 2 : 3),
+      owner_(std::size_t(grid_.cells), -1),
+      previous_owner_(std::size_t(grid_.cells), -1) {}
+
+std::array<double, 3> ParticleCoupling::cell_centre(int x, int y, int z) const {
+  return {x + 0.5, y + 0.5, dim_ == 3 ? z + 0.5 : 0.0};
+}
+
+bool ParticleCoupling::inside(const Particle& p, int x, int y, int z) const {
+  const std::array<double, 3> c = cell_centre(x, y, z);
+  const double dx = c[0] - p.x[0], dy = c[1] - p.x[1], dz = dim_ == 3 ? c[2] - p.x[2] : 0.0;
+  return dx * dx + dy * dy + dz * dz < p.radius * p.radius;
+}
+
+// Cells whose centres can lie inside p, clipped to the interior plus, across
+// periodic faces, the ghost layer (where links to images start and end).
+ParticleCoupling::CellBox ParticleCoupling::bounding_box(const Particle& p, bool with_ghosts) const {
+  CellBox b;
+  const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
+  const Faces& faces = lattice_.config().faces;
+  for (int a = 0; a < 3; ++a) {
+    if (a == 2 && dim_ == 2) {
+      b.lo[a] = b.hi[a] = 0;
+      continue;
+    }
+    const bool ghost = with_ghosts && faces[2 * a].kind == FaceBoundary::Periodic;
+    b.lo[a] = std::max(int(std::floor(p.x[a] - p.radius - 0.5)), ghost ? -1 : 0);
+    b.hi[a] = std::min(int(std::ceil(p.x[a] + p.radius - 0.5)), ghost ? n[a] : n[a] - 1);
+  }
+  return b;
+}
+
+std::array<double, 3> ParticleCoupling::surface_velocity(const Particle& p,
+                                                         const std::array<double, 3>& at) const {
+  const double r[3] = {at[0] - p.x[0], at[1] - p.x[1], dim_ == 3 ? at[2] - p.x[2] : 0.0};
+  return {p.v[0] + p.omega[1] * r[2] - p.omega[2] * r[1],
+          p.v[1] + p.omega[2] * r[0] - p.omega[0] * r[2],
+          p.v[2] + p.omega[0] * r[1] - p.omega[1] * r[0]};
+}
+
+void ParticleCoupling::add_impulse(int k, const std::array<double, 3>& at,
+                                   const std::array<double, 3>& impulse) {
+  const Particle& p = particles_[std::size_t(k)];
+  const double r[3] = {at[0] - p.x[0], at[1] - p.x[1], dim_ == 3 ? at[2] - p.x[2] : 0.0};
+  HydroLoad& l = transition_loads_[std::size_t(k)];
+  for (int a = 0; a < 3; ++a) l.force[a] += impulse[a];
+  l.torque[0] += r[1] * impulse[2] - r[2] * impulse[1];
+  l.torque[1] += r[2] * impulse[0] - r[0] * impulse[2];
+  l.torque[2] += r[0] * impulse[1] - r[1] * impulse[0];
+}
+
+int ParticleCoupling::owner(int x, int y, int z) const { return owner_[std::size_t(grid_.index(x, y, z))]; }
+
+void ParticleCoupling::map(const std::vector<Particle>& particles) {
+  // The previous step's ownership becomes "previous"; the array of two steps
+  // ago is cleared through its cell list and reused.
+  std::swap(owner_, previous_owner_);
+  std::swap(covered_, previous_covered_);
+  for (std::int64_t c : covered_) owner_[std::size_t(c)] = -1;
+  covered_.clear();
+  previous_tags_.clear();
+  for (const Particle& p : particles_) previous_tags_.push_back(p.tag);
+  particles_ = particles;
+  transition_loads_.assign(particles_.size(), HydroLoad{});
+  stats_ = CouplingStats{};
+
+  cover_cells(particles_);
+  apply_transitions(particles_);
+  build_links(particles_);
+  lattice_.set_moving_links(&links_);
+}
+
+void ParticleCoupling::cover_cells(const std::vector<Particle>& particles) {
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const Particle& p = particles[k];
+    const CellBox b = bounding_box(p, true);
+    for (int z = b.lo[2]; z <= b.hi[2]; ++z)
+      for (int y = b.lo[1]; y <= b.hi[1]; ++y)
+        for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
+          if (!inside(p, x, y, z)) continue;
+          const std::int64_t c = grid_.index(x, y, z);
+          if (owner_[std::size_t(c)] >= 0) continue;  // overlapping particles: first one wins
+          owner_[std::size_t(c)] = std::int32_t(k);
+          covered_.push_back(c);
+        }
+  }
+}
+
+void ParticleCoupling::apply_transitions(const std::vector<Particle>& particles) {
+  const int Q = lattice_.q();
+  const CellFlag* flags = lattice_.flag_data();
+  double f[32];
+  int x, y, z;
+  // Covering (Aidun, Lu & Ding 1998): the fluid momentum of the cell goes to
+  // the particle that covers it.
+  for (std::int64_t c : covered_) {
+    grid_.coords(c, x, y, z);
+    if (!grid_.interior(x, y, z)) continue;
+    ++stats_.covered_cells;
+    if (flags[c] != CellFlag::Fluid) continue;  // already solid (or a wall)
+    lattice_.read_cell(x, y, z, f);
+    std::array<double, 3> momentum{0, 0, 0};
+    for (int i = 0; i < Q; ++i)
+      for (int a = 0; a < 3; ++a) momentum[a] += f[i] * lattice_.velocity(i)[a];
+    add_impulse(owner_[std::size_t(c)], cell_centre(x, y, z), momentum);
+    lattice_.set_flag(x, y, z, CellFlag::Obstacle);
+    ++stats_.newly_covered;
+  }
+  // Uncovering: all flags first, so that refills average fluid cells only.
+  std::vector<std::int64_t> uncovered;
+  for (std::int64_t c : previous_covered_) {
+    grid_.coords(c, x, y, z);
+    if (!grid_.interior(x, y, z) || owner_[std::size_t(c)] >= 0) continue;
+    if (flags[c] != CellFlag::Obstacle) continue;
+    lattice_.set_flag(x, y, z, CellFlag::Fluid);
+    owner_[std::size_t(c)] = -2;  // marks "refill pending" for the neighbour averages
+    uncovered.push_back(c);
+  }
+  if (uncovered.empty()) return;
+  std::unordered_multimap<std::int64_t, int> by_tag;
+  for (std::size_t k = 0; k < particles.size(); ++k) by_tag.emplace(particles[k].tag, int(k));
+  for (std::int64_t c : uncovered) {
+    grid_.coords(c, x, y, z);
+    // The particle that left the cell: the nearest current image of the
+    // previous owner's tag.
+    const std::int64_t tag = previous_tags_[std::size_t(previous_owner_[std::size_t(c)])];
+    int best = -1;
+    double best_d2 = 0.0;
+    const std::array<double, 3> at = cell_centre(x, y, z);
+    auto range = by_tag.equal_range(tag);
+    for (auto it = range.first; it != range.second; ++it) {
+      const Particle& p = particles[std::size_t(it->second)];
+      double d2 = 0.0;
+      for (int a = 0; a < dim_; ++a) d2 += (at[a] - p.x[a]) * (at[a] - p.x[a]);
+      if (best < 0 || d2 < best_d2) {
+        best = it->second;
+        best_d2 = d2;
+      }
+    }
+    refill(c, best);
+    ++stats_.newly_uncovered;
+  }
+  for (std::int64_t c : uncovered) owner_[std::size_t(c)] = -1;
+}
+
+void ParticleCoupling::build_links(const std::vector<Particle>& particles) {
+  links_.clear();
+  link_owner_.clear();
+  const int Q = lattice_.q();
+  const CellFlag* flags = lattice_.flag_data();
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const Particle& p = particles[k];
+    // Cells deeper than the longest lattice vector (sqrt 2) have no fluid
+    // neighbour: skip them without looking.
+    const double deep = std::max(0.0, p.radius - 1.5);
+    const CellBox b = bounding_box(p, true);
+    for (int z = b.lo[2]; z <= b.hi[2]; ++z)
+      for (int y = b.lo[1]; y <= b.hi[1]; ++y)
+        for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
+          const std::int64_t s = grid_.index(x, y, z);
+          if (owner_[std::size_t(s)] != std::int32_t(k)) continue;
+          const std::array<double, 3> cs = cell_centre(x, y, z);
+          double d2 = 0.0;
+          for (int a = 0; a < dim_; ++a) d2 += (cs[a] - p.x[a]) * (cs[a] - p.x[a]);
+          if (d2 < deep * deep) continue;
+          for (int i = 1; i < Q; ++i) {
+            const std::array<int, 3>& ci = lattice_.velocity(i);
+            const int fx = x - ci[0], fy = y - ci[1], fz = z - ci[2];
+            if (!grid_.interior(fx, fy, fz)) continue;
+            const std::int64_t f = grid_.index(fx, fy, fz);
+            if (flags[f] != CellFlag::Fluid) continue;
+            // Ladd's boundary node: the middle of the link.
+            const std::array<double, 3> mid = {fx + 0.5 + 0.5 * ci[0], fy + 0.5 + 0.5 * ci[1],
+                                               dim_ == 3 ? fz + 0.5 + 0.5 * ci[2] : 0.0};
+            links_.push_back({f, i, surface_velocity(p, mid), 0.0});
+            link_owner_.push_back(std::int32_t(k));
+          }
+        }
+  }
+  stats_.links = long(links_.size());
+}
+
+const std::vector<HydroLoad>& ParticleCoupling::collect() {
+  loads_ = transition_loads_;
+  for (std::size_t l = 0; l < links_.size(); ++l) {
+    const MovingLink& link = links_[l];
+    const Particle& p = particles_[std::size_t(link_owner_[l])];
+    int x, y, z;
+    grid_.coords(link.cell, x, y, z);
+    const std::array<int, 3>& ci = lattice_.velocity(link.dir);
+    const std::array<double, 3> mid = {x + 0.5 + 0.5 * ci[0], y + 0.5 + 0.5 * ci[1],
+                                       dim_ == 3 ? z + 0.5 + 0.5 * ci[2] : 0.0};
+    const double f_in = link.f_out + bounce_back_correction(lattice_, link.dir, link.velocity);
+    const std::array<double, 3> dF =
+        link_force(options_.exchange, ci, link.velocity, link.f_out, f_in);
+    HydroLoad& load = loads_[std::size_t(link_owner_[l])];
+    const double r[3] = {mid[0] - p.x[0], mid[1] - p.x[1], dim_ == 3 ? mid[2] - p.x[2] : 0.0};
+    for (int a = 0; a < 3; ++a) load.force[a] += dF[a];
+    load.torque[0] += r[1] * dF[2] - r[2] * dF[1];
+    load.torque[1] += r[2] * dF[0] - r[0] * dF[2];
+    load.torque[2] += r[0] * dF[1] - r[1] * dF[0];
+  }
+  return loads_;
+}
+
+}  // namespace lbm

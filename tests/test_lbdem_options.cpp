@@ -1,0 +1,143 @@
+// lbdem_options: the LIGGGHTS-free pieces of fix lb/mbb reject bad input with
+// a message naming the keyword (or box length) and the value, and accept good
+// input. Reference: the keyword table in fix_lbm_coupling/lb_mbb_options.h
+// and the box rules in lattice_geometry.h; exact expectations.
+#include <cstdio>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "channel_flow_estimate.h"
+#include "input_error.h"
+#include "lattice_geometry.h"
+#include "lb_mbb_options.h"
+
+namespace {
+
+int failures = 0;
+
+void check(const std::string& what, bool ok) {
+  if (!ok) ++failures;
+  std::printf("%-4s %s\n", ok ? "ok" : "FAIL", what.c_str());
+}
+
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> w;
+  for (std::string s; in >> s;) w.push_back(s);
+  return w;
+}
+
+// The call must throw InputError whose message contains every fragment.
+void expect_error(const std::string& what, const std::function<void()>& call,
+                  const std::vector<std::string>& fragments) {
+  try {
+    call();
+  } catch (const lbdem::InputError& e) {
+    const std::string m = e.what();
+    bool all = true;
+    for (const std::string& f : fragments) all = all && m.find(f) != std::string::npos;
+    check(what + "  [" + m + "]", all);
+    return;
+  }
+  check(what + "  [no error]", false);
+}
+
+const std::string base = "dx 1e-4 rho 1000 nu 1e-6 ";
+
+void expect_option_error(const std::string& args, const std::vector<std::string>& fragments) {
+  expect_error("rejects '" + args + "'", [&] { lbdem::parse_lb_mbb_options(words(args)); }, fragments);
+}
+
+lbdem::BoxDescription box_2d(double lx, double ly) {
+  lbdem::BoxDescription b;
+  b.dimension = 2;
+  b.lo = {0.0, 0.0, -0.5};
+  b.hi = {lx, ly, 0.5};
+  b.faces = {lbdem::BoxFaceKind::Periodic, lbdem::BoxFaceKind::Periodic, lbdem::BoxFaceKind::Fixed,
+             lbdem::BoxFaceKind::Fixed,    lbdem::BoxFaceKind::Periodic, lbdem::BoxFaceKind::Periodic};
+  return b;
+}
+
+}  // namespace
+
+int main() {
+  std::printf("-- options: accepted\n");
+  {
+    const lbdem::LbMbbOptions o = lbdem::parse_lb_mbb_options(words(base + "tau 1.1 gradP 0.75"));
+    check("required keywords and defaults", o.dx == 1e-4 && o.rho == 1000 && o.nu == 1e-6 && o.tau &&
+                                                *o.tau == 1.1 && !o.dt && o.subcycle == 1 &&
+                                                o.collision == lbm::Collision::BGK && o.mach_limit == 0.5 &&
+                                                o.thermo == 1000 && !o.stencil);
+    check("gradP is a force density along +x",
+          o.drive == lbdem::LbMbbOptions::Drive::PressureGradient && o.force[0] == 0.75 && o.force[1] == 0.0);
+    const lbdem::LbMbbOptions t = lbdem::parse_lb_mbb_options(
+        words(base + "dt 2e-3 force 0 1 2 lattice D3Q19 collision trt magic 0.25 subcycle 150 "
+                     "mach_limit 0.3 thermo 0"));
+    check("every keyword", t.dt && *t.dt == 2e-3 && t.force[1] == 1 && t.force[2] == 2 &&
+                               t.stencil == lbm::Stencil::D3Q19 && t.collision == lbm::Collision::TRT &&
+                               t.magic == 0.25 && t.subcycle == 150 && t.mach_limit == 0.3 && t.thermo == 0);
+  }
+
+  std::printf("-- options: rejected, with keyword and value named\n");
+  expect_option_error(base + "tau 1.1 viscosity 3", {"unknown keyword 'viscosity'"});
+  expect_option_error(base + "tau", {"keyword 'tau'", "needs 1 value, got 0"});
+  expect_option_error(base + "tau 1.1 force 1 2", {"keyword 'force'", "needs 3 values, got 2"});
+  expect_option_error(base + "tau 0.5", {"tau = 0.5", "> 1/2"});
+  expect_option_error(base + "tau abc", {"keyword 'tau'", "'abc'"});
+  expect_option_error("dx -1e-4 rho 1000 nu 1e-6 tau 1.1", {"dx = -1e-4", "> 0"});
+  expect_option_error("dx 1e-4 rho 0 nu 1e-6 tau 1.1", {"rho = 0"});
+  expect_option_error("dx 1e-4 rho 1000 nu -1 tau 1.1", {"nu = -1"});
+  expect_option_error(base + "tau 1.1 dt 1e-3", {"either tau or dt", "tau 1.1", "dt 0.001"});
+  expect_option_error(base, {"missing keyword 'tau' or 'dt'"});
+  expect_option_error("rho 1000 nu 1e-6 tau 1.1", {"missing keyword 'dx'"});
+  expect_option_error(base + "tau 1.1 tau 1.2", {"'tau' is given twice"});
+  expect_option_error(base + "tau 1.1 gradP 1 force 1 0 0", {"either gradP or force"});
+  expect_option_error(base + "tau 1.1 lattice D3Q27", {"lattice 'D3Q27'"});
+  expect_option_error(base + "tau 1.1 collision mrt", {"collision 'mrt'"});
+  expect_option_error(base + "tau 1.1 magic 0.2", {"'magic'", "collision trt"});
+  expect_option_error(base + "tau 1.1 subcycle 0", {"subcycle = 0"});
+  expect_option_error(base + "tau 1.1 subcycle 2.5", {"keyword 'subcycle'", "'2.5'"});
+  expect_option_error(base + "tau 1.1 mach_limit 0", {"mach_limit = 0"});
+  expect_option_error(base + "tau 1.1 thermo -1", {"thermo = -1"});
+  expect_option_error(base + "dt 0", {"dt = 0"});
+
+  std::printf("-- geometry from the box\n");
+  {
+    const lbdem::LatticeGeometry g = lbdem::lattice_geometry_for_box(box_2d(4e-4, 2e-3), lbm::Stencil::D2Q9, 1e-4);
+    check("4e-4 x 2e-3 m at dx 1e-4 m is 4 x 20 x 1 cells",
+          g.cells[0] == 4 && g.cells[1] == 20 && g.cells[2] == 1);
+    check("p f p -> periodic x, walls y, periodic z",
+          g.faces[0].kind == lbm::FaceBoundary::Periodic && g.faces[2].kind == lbm::FaceBoundary::Wall &&
+              g.faces[3].kind == lbm::FaceBoundary::Wall && g.faces[4].kind == lbm::FaceBoundary::Periodic);
+    // Table I: 0.02 x 0.004 m at dx 4e-5 m; floating-point ratios within the tolerance.
+    const lbdem::LatticeGeometry t = lbdem::lattice_geometry_for_box(box_2d(0.02, 0.004), lbm::Stencil::D2Q9, 4e-5);
+    check("Table I box is 500 x 100 cells", t.cells[0] == 500 && t.cells[1] == 100);
+    const auto channel = lbdem::find_planar_channel(t.faces, {1.92e-6, 0, 0}, 2);
+    check("the Table I box with G along x is a planar channel, walls on y",
+          channel && channel->flow_axis == 0 && channel->wall_axis == 1);
+    check("a force along the walls' normal is not a channel",
+          !lbdem::find_planar_channel(t.faces, {0, 1e-6, 0}, 2));
+  }
+  expect_error("box of 4.1 cells",
+               [] { lbdem::lattice_geometry_for_box(box_2d(4.1e-4, 2e-3), lbm::Stencil::D2Q9, 1e-4); },
+               {"box length in x is 0.00041 m", "4.1 cells", "dx = 0.0001 m", "whole number"});
+  expect_error("D3Q19 in a 2D box",
+               [] { lbdem::lattice_geometry_for_box(box_2d(4e-4, 2e-3), lbm::Stencil::D3Q19, 1e-4); },
+               {"D3Q19 needs 'dimension 3'", "dimension 2"});
+  {
+    lbdem::BoxDescription b3 = box_2d(4e-4, 2e-3);
+    b3.dimension = 3;
+    b3.lo[2] = 0.0;
+    b3.hi[2] = 4e-4;
+    expect_error("D2Q9 in a 3D box", [&] { lbdem::lattice_geometry_for_box(b3, lbm::Stencil::D2Q9, 1e-4); },
+                 {"D2Q9 needs 'dimension 2'", "dimension 3"});
+    b3.faces[3] = lbdem::BoxFaceKind::ShrinkWrapped;
+    expect_error("shrink-wrapped face", [&] { lbdem::lattice_geometry_for_box(b3, lbm::Stencil::D3Q19, 1e-4); },
+                 {"upper y face", "shrink-wrapped"});
+  }
+
+  std::printf("%s: %d failure(s)\n", failures ? "FAILED" : "PASSED", failures);
+  return failures ? 1 : 0;
+}
