@@ -1,2 +1,4 @@
 add_executable(poiseuille_channel poiseuille/poiseuille_channel.cpp)
 target_link_libraries(poiseuille_channel PRIVATE lbm_solver)
+add_executable(settling_sphere_library settling_sphere_library/settling_sphere.cpp)
+target_link_libraries(settling_sphere_library PRIVATE lbm_solver)

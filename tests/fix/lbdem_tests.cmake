@@ -1,1 +1,97 @@
-# placeholder
+# Tests of fix_lbm_coupling/: included from fix_lbm_coupling/CMakeLists.txt
+# (they need the LIGGGHTS build), so that tests/CMakeLists.txt stays as it is.
+#
+#   units_table1     UnitConverter reproduces Table I's lattice column
+#   lbdem_options    keyword, box and channel checks of the pure C++ pieces
+#   random_packing   the initial packing reaches 50 % without overlaps
+#   lbdem_*          decks run through lbdem: a pure-fluid channel, `clear`,
+#                    and bad input that must fail with a message naming it
+
+set(lbdem_tests_dir ${PROJECT_SOURCE_DIR}/tests)
+set(lbdem_decks ${lbdem_tests_dir}/test_lbdem_decks)
+
+add_executable(test_units_table1 ${lbdem_tests_dir}/test_units_table1.cpp)
+target_link_libraries(test_units_table1 PRIVATE lbdem_coupling_core)
+add_test(NAME units_table1 COMMAND test_units_table1)
+
+add_executable(test_lbdem_options ${lbdem_tests_dir}/test_lbdem_options.cpp)
+target_link_libraries(test_lbdem_options PRIVATE lbdem_coupling_core)
+add_test(NAME lbdem_options COMMAND test_lbdem_options)
+
+add_executable(test_random_packing ${lbdem_tests_dir}/test_random_packing.cpp)
+target_link_libraries(test_random_packing PRIVATE lbdem_packing)
+add_test(NAME random_packing COMMAND test_random_packing)
+
+# lbdem_deck_test(<name> <deck> success|failure PATTERNS <regex>... [VARS <name> <value>...])
+function(lbdem_deck_test name deck expect)
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "PATTERNS;VARS")
+  # Lists cross the command line as one argument with escaped separators.
+  string(REPLACE ";" "\\;" patterns "${arg_PATTERNS}")
+  string(REPLACE ";" "\\;" vars "${arg_VARS}")
+  set(work_dir ${CMAKE_CURRENT_BINARY_DIR}/lbdem_tests/${name})
+  file(MAKE_DIRECTORY ${work_dir})
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DLBDEM=$<TARGET_FILE:lbdem> -DDECK=${deck} -DDECKS=${lbdem_decks}
+      -DEXPECT=${expect} "-DPATTERNS=${patterns}" "-DVARS=${vars}"
+      -P ${lbdem_tests_dir}/test_lbdem_run_deck.cmake
+    WORKING_DIRECTORY ${work_dir})
+  set_tests_properties(${name} PROPERTIES LABELS lbdem TIMEOUT 600)
+endfunction()
+
+# (a) a pure-fluid channel runs, reports its set-up and reaches Poiseuille flow.
+lbdem_deck_test(lbdem_poiseuille_2d ${lbdem_decks}/in.poiseuille_2d success PATTERNS
+  "D2Q9 lattice of 4 x 21 cells"
+  "faces: x periodic, y walls"
+  "tau = 1.1, nu = 1e-06 m\\^2/s -> nu_lattice = 0.2"
+  "dt_LBM = 0.002 s"
+  "body force density \\(5, 0, 0\\) N/m\\^3 -> \\(0.0002, 0, 0\\) lattice units"
+  "U_max = G D\\^2 / \\(8 rho nu\\) = 0.00275625 m/s = 0.055125 lattice"
+  "Re_0 = U_mean D / nu = 3.85875"
+  "LBM step +DEM step +time \\[s\\] +max\\|u\\| \\[lat\\] +Mach +MLUPS"
+  "fix lb/mbb: +4000 +4000 +8 "
+  "run done: 4000 LBM steps"
+  "poiseuille check: PASS")
+lbdem_deck_test(lbdem_poiseuille_3d_trt ${lbdem_decks}/in.poiseuille_3d_trt success PATTERNS
+  "D3Q19 lattice of 4 x 21 x 4 cells"
+  "collision TRT \\(magic 0.1875\\)"
+  "poiseuille check: PASS")
+lbdem_deck_test(lbdem_table1_report ${lbdem_decks}/in.table1_report success PATTERNS
+  "D2Q9 lattice of 500 x 100 cells, dx = 4e-05 m"
+  "nu_lattice = 0.2"
+  "dt_LBM = 0.00032 s, subcycle 150"
+  "-> \\(4.8e-05, 0, 0\\) lattice units"
+  "Re_0 = U_mean D / nu = 100[^.0-9]"
+  "WARNING: Fix lb/mbb: the particle-free channel would reach lattice Mach number 0.5196 > mach_limit 0.5")
+
+# (c) `clear`, then the fix again, inside a next/jump loop with include.
+lbdem_deck_test(lbdem_clear_loop ${lbdem_decks}/in.clear_loop success PATTERNS
+  "clear loop: pass 1 ran 20 LBM steps"
+  "clear loop: pass 2 ran 20 LBM steps"
+  "clear loop: pass 3 ran 20 LBM steps"
+  "clear loop: done")
+
+# (b) bad input: non-zero exit status and a message naming keyword and value.
+lbdem_deck_test(lbdem_bad_keyword ${lbdem_decks}/in.bad_keyword failure PATTERNS
+  "unknown keyword 'viscosity'")
+lbdem_deck_test(lbdem_bad_tau ${lbdem_decks}/in.bad_tau failure PATTERNS
+  "tau = 0.5 must be > 1/2")
+lbdem_deck_test(lbdem_bad_dt_and_tau ${lbdem_decks}/in.bad_dt_and_tau failure PATTERNS
+  "give either tau or dt, not both \\(got tau 1.1 and dt 0.002\\)")
+lbdem_deck_test(lbdem_bad_box ${lbdem_decks}/in.bad_box failure PATTERNS
+  "box length in x is 0.00041 m, which is 4.1 cells of dx = 0.0001 m; it must be a whole number of cells")
+lbdem_deck_test(lbdem_bad_timestep ${lbdem_decks}/in.bad_timestep failure PATTERNS
+  "the timestep is 0.002 s, but with dt_LBM = 0.002 s and subcycle 10 it must be dt_LBM / subcycle = 0.0002 s")
+lbdem_deck_test(lbdem_bad_lattice_3d ${lbdem_decks}/in.bad_lattice_3d failure PATTERNS
+  "lattice D2Q9 needs 'dimension 2', but the simulation has dimension 3")
+lbdem_deck_test(lbdem_bad_unstable ${lbdem_decks}/in.bad_unstable failure PATTERNS
+  "WARNING: Fix lb/mbb: all faces are periodic: nothing balances the body force"
+  "ERROR: Fix lb/mbb: LBM unstable at step [0-9]+, cell \\([0-9]+, [0-9]+, 0\\): Mach number"
+  "exceeds the limit 0.3"
+  "DEM step [0-9]+, cell centre at \\([-0-9.e]+, [-0-9.e]+, 0\\) m")
+lbdem_deck_test(lbdem_bad_particles ${lbdem_decks}/in.bad_particles failure PATTERNS
+  "particle coupling not implemented yet")
+
+# The example deck, short: it must run as it is.
+lbdem_deck_test(lbdem_example_poiseuille_short ${PROJECT_SOURCE_DIR}/examples/poiseuille_fix/in.poiseuille
+  success PATTERNS "Re_0 = U_mean D / nu = 4[^.0-9]" "run done: 200 LBM steps" VARS lbm_steps 200)

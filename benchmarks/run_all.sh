@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Builds the benchmarks (if needed) and runs each with its default full
+# settings, writing tables (.txt), CSV and PNG files into benchmarks/results/.
+# Takes about 10 minutes on a 2-core machine; run it on an otherwise quiet
+# machine, since the figures are timings.
+#
+#   benchmarks/run_all.sh                 # build dir: build-bench next to benchmarks/
+#   BUILD_DIR=/path/to/build RESULTS_DIR=/tmp/results benchmarks/run_all.sh
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(dirname "$here")"
+build="${BUILD_DIR:-$root/build-bench}"
+out="${RESULTS_DIR:-$here/results}"
+python=/usr/bin/python3  # Debian's, which has matplotlib and numpy
+
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  generator=()
+  command -v ninja >/dev/null && generator=(-G Ninja)
+  cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DLBDEM_WITH_LIGGGHTS=OFF
+fi
+cmake --build "$build" --target bench_mlups bench_kernel_variants bench_error_vs_time bench_stability_map
+
+# One thread per core, not moved between cores while it runs.
+export OMP_PROC_BIND="${OMP_PROC_BIND:-close}" OMP_PLACES="${OMP_PLACES:-cores}"
+mkdir -p "$out"
+bin="$build/benchmarks"
+{ uname -a; lscpu | grep -E 'Model name|^CPU\(s\)|L2|L3'; uptime; } > "$out/machine.txt"
+
+"$bin/bench_mlups" --csv "$out/mlups.csv" | tee "$out/mlups.txt"
+"$bin/bench_kernel_variants" --csv "$out/kernel_variants.csv" | tee "$out/kernel_variants.txt"
+"$bin/bench_error_vs_time" --csv "$out/error_vs_time.csv" | tee "$out/error_vs_time.txt"
+"$python" "$here/plot_error_vs_time.py" "$out/error_vs_time.csv" "$out/error_vs_time.png"
+"$bin/bench_stability_map" --csv "$out/stability_map.csv" | tee "$out/stability_map.txt"
+"$python" "$here/plot_stability_map.py" "$out/stability_map.csv" "$out/stability_map.png"
+echo "results in $out"

@@ -1,0 +1,416 @@
+#include "fix_lb_mbb.h"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "group.h"
+#include "input_error.h"
+#include "lbm/lattice.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+
+const char axis_name[3] = {'x', 'y', 'z'};
+
+std::string format(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string format(const char *fmt, ...) {
+  va_list args, again;
+  va_start(args, fmt);
+  va_copy(again, args);
+  const int n = std::vsnprintf(nullptr, 0, fmt, args);
+  va_end(args);
+  std::string text(n > 0 ? std::size_t(n) : 0, '\0');
+  if (n > 0) std::vsnprintf(text.data(), text.size() + 1, fmt, again);
+  va_end(again);
+  return text;
+}
+
+bool relative_match(double a, double b, double tolerance) {
+  return std::abs(a - b) <= tolerance * std::max(std::abs(a), std::abs(b));
+}
+
+}  // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixLbMbb::FixLbMbb(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+{
+  require_supported_run();
+  parse_arguments(narg, arg);
+  box_ = describe_box();
+  build_lattice();
+
+  // One LBM step every `subcycle` DEM steps: Modify calls end_of_step() on
+  // the steps that are multiples of nevery.
+  nevery = options_.subcycle;
+
+  vector_flag = 1;
+  size_vector = 4;
+  global_freq = 1;
+  extvector = 0;
+
+  report_setup();
+}
+
+FixLbMbb::~FixLbMbb() = default;
+
+int FixLbMbb::setmask()
+{
+  return END_OF_STEP;
+}
+
+/* ----------------------------------------------------------------------
+   set-up
+------------------------------------------------------------------------- */
+
+void FixLbMbb::require_supported_run() const
+{
+  if (comm->nprocs > 1)
+    fail(format("runs on one MPI rank only for now (this run has %d ranks); the lattice is not "
+                "decomposed yet",
+                comm->nprocs));
+  if (std::strcmp(update->unit_style, "si") != 0)
+    fail(format("needs 'units si' (its keywords are SI), the deck has units %s", update->unit_style));
+}
+
+void FixLbMbb::parse_arguments(int narg, char **arg)
+{
+  std::vector<std::string> words(arg + 3, arg + narg);
+  try {
+    options_ = lbdem::parse_lb_mbb_options(words);
+    units_ = options_.tau ? lbdem::UnitConverter::from_tau(options_.dx, options_.rho, options_.nu, *options_.tau)
+                          : lbdem::UnitConverter::from_dt(options_.dx, options_.rho, options_.nu, *options_.dt);
+  } catch (const std::invalid_argument &e) {
+    fail(e.what());
+  }
+}
+
+lbdem::BoxDescription FixLbMbb::describe_box() const
+{
+  lbdem::BoxDescription box;
+  box.dimension = domain->dimension;
+  box.triclinic = domain->triclinic != 0;
+  for (int a = 0; a < 3; ++a) {
+    box.lo[a] = domain->boxlo[a];
+    box.hi[a] = domain->boxhi[a];
+    for (int side = 0; side < 2; ++side) {
+      // Domain::boundary: 0 = p, 1 = f, 2 = s, 3 = m
+      const int b = domain->boundary[a][side];
+      box.faces[2 * a + side] = b == 0   ? lbdem::BoxFaceKind::Periodic
+                                : b == 1 ? lbdem::BoxFaceKind::Fixed
+                                         : lbdem::BoxFaceKind::ShrinkWrapped;
+    }
+  }
+  return box;
+}
+
+void FixLbMbb::build_lattice()
+{
+  const lbm::Stencil stencil = options_.stencil.value_or(lbdem::default_stencil(domain->dimension));
+  try {
+    geometry_ = lbdem::lattice_geometry_for_box(box_, stencil, options_.dx);
+  } catch (const lbdem::InputError &e) {
+    fail(e.what());
+  }
+
+  // Body force density: G [N/m^3] -> G dt^2 / (rho_f dx) (unit_converter.h).
+  for (int a = 0; a < 3; ++a) lattice_force_[a] = units_->force_density_to_lattice(options_.force[a]);
+  if (geometry_.dimension == 2 && lattice_force_[2] != 0.0)
+    fail(format("force has a z component (%g N/m^3) in a 2D (D2Q9) simulation", options_.force[2]));
+
+  lbm::Config cfg;
+  cfg.stencil = geometry_.stencil;
+  cfg.nx = geometry_.cells[0];
+  cfg.ny = geometry_.cells[1];
+  cfg.nz = geometry_.cells[2];
+  cfg.faces = geometry_.faces;
+  cfg.tau = units_->tau();
+  cfg.collision = options_.collision;
+  cfg.magic = options_.magic;
+  cfg.body_force = lattice_force_;
+  cfg.watchdog.mach_limit = options_.mach_limit;
+  try {
+    lattice_ = lbm::make_lattice(cfg);
+  } catch (const std::exception &e) {
+    fail(format("cannot build the lattice: %s", e.what()));
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLbMbb::report_setup()
+{
+  const lbdem::LatticeGeometry &g = geometry_;
+  std::string size = format("%d x %d", g.cells[0], g.cells[1]);
+  if (g.dimension == 3) size += format(" x %d", g.cells[2]);
+  std::string origin = format("(%g, %g", g.origin[0], g.origin[1]);
+  origin += g.dimension == 3 ? format(", %g) m", g.origin[2]) : std::string(") m");
+  message(format("%s lattice of %s cells, dx = %g m, first cell's corner at %s", lbm::to_string(g.stencil),
+                 size.c_str(), g.dx, origin.c_str()));
+
+  std::string faces;
+  for (int a = 0; a < g.dimension; ++a)
+    faces += format("%s%c %s", a ? ", " : "", axis_name[a], lbdem::face_kind_name(g.faces[2 * a].kind));
+  message("faces: " + faces + " (walls are half-way bounce-back on the box faces)");
+
+  std::string collision = lbm::to_string(options_.collision);
+  if (options_.collision == lbm::Collision::TRT) collision += format(" (magic %g)", options_.magic);
+  message(format("collision %s, tau = %.10g, nu = %g m^2/s -> nu_lattice = %.10g", collision.c_str(),
+                 units_->tau(), units_->nu(), units_->nu_lattice()));
+  message(format("dt_LBM = %.10g s, subcycle %d -> the deck's timestep must be dt_LBM / %d = %.10g s",
+                 units_->dt(), options_.subcycle, options_.subcycle, units_->dt() / options_.subcycle));
+
+  const std::array<double, 3> &G = options_.force;
+  std::string drive = "no body force";
+  if (options_.drive == lbdem::LbMbbOptions::Drive::PressureGradient)
+    drive = format("gradP %g Pa/m: body force density (%g, 0, 0) N/m^3", G[0], G[0]);
+  else if (options_.drive == lbdem::LbMbbOptions::Drive::ForceDensity)
+    drive = format("body force density (%g, %g, %g) N/m^3", G[0], G[1], G[2]);
+  if (options_.drive != lbdem::LbMbbOptions::Drive::None)
+    drive += format(" -> (%.6g, %.6g, %.6g) lattice units", lattice_force_[0], lattice_force_[1],
+                    lattice_force_[2]);
+  message(drive);
+
+  report_expected_channel_flow();
+}
+
+void FixLbMbb::report_expected_channel_flow()
+{
+  if (options_.drive == lbdem::LbMbbOptions::Drive::None) return;
+  channel_ = lbdem::find_planar_channel(geometry_.faces, lattice_force_, geometry_.dimension);
+  if (!channel_) {
+    bool any_wall = false;
+    for (const lbm::FaceBoundary &f : geometry_.faces) any_wall |= f.kind != lbm::FaceBoundary::Periodic;
+    if (!any_wall)
+      warning("all faces are periodic: nothing balances the body force, so the fluid accelerates "
+              "until the Mach limit stops the run");
+    else
+      message("expected flow not estimated: the geometry is not a planar channel (force along one "
+              "periodic axis, walls on exactly one other axis)");
+    return;
+  }
+
+  const int flow = channel_->flow_axis, wall = channel_->wall_axis;
+  const int cells = geometry_.cells[wall];
+  const double D = units_->length_to_si(cells);
+  const double G = std::abs(options_.force[flow]);
+  const lbdem::PlanarPoiseuille si = lbdem::planar_poiseuille(G, D, units_->rho_f(), units_->nu());
+  const lbdem::PlanarPoiseuille lattice =
+      lbdem::planar_poiseuille(std::abs(lattice_force_[flow]), cells, 1.0, units_->nu_lattice());
+  expected_u_max_lattice_ = lattice.u_max;
+  const double mach = lbdem::lattice_mach(lattice.u_max);
+
+  message(format("particle-free channel (Liu & Wu Eq. A1), flow along %c, walls on %c, D = %g m = %d cells:",
+                 axis_name[flow], axis_name[wall], D, cells));
+  message(format("  U_max = G D^2 / (8 rho nu) = %.6g m/s = %.6g lattice (Mach %.4g)", si.u_max,
+                 lattice.u_max, mach));
+  message(format("  U_mean = (2/3) U_max = %.6g m/s = %.6g lattice, Re_0 = U_mean D / nu = %.6g",
+                 si.u_mean, lattice.u_mean, si.reynolds));
+  // Start-up from rest: the slowest mode decays like exp(-pi^2 nu t / D^2)
+  // with amplitude 32/pi^3 at the centre line, so the centre line is 0.1 %
+  // short of U_max at t = ln(1000 * 32 / pi^3) / pi^2 * D^2 / nu = 0.70 D^2 / nu.
+  const double viscous_time = D * D / units_->nu();
+  message(format("  viscous time D^2/nu = %.6g s = %.6g LBM steps (from rest, the centre line is 0.1%% "
+                 "short of U_max after 0.70 D^2/nu)",
+                 viscous_time, units_->time_to_lattice(viscous_time)));
+  if (mach > options_.mach_limit)
+    // u_lattice = u dt / dx with dt = (tau - 1/2) dx^2 / (3 nu): a smaller tau
+    // or dx lowers the lattice speed of the same flow.
+    warning(format("the particle-free channel would reach lattice Mach number %.4g > mach_limit %g; "
+                   "the stability check stops the run when the fluid gets there. Lower tau or dx "
+                   "(both shorten dt_LBM), lower gradP/force, or raise mach_limit (compressibility "
+                   "errors grow like Ma^2)",
+                   mach, options_.mach_limit));
+}
+
+/* ----------------------------------------------------------------------
+   checks at the start of every run
+------------------------------------------------------------------------- */
+
+void FixLbMbb::init()
+{
+  check_box_unchanged();
+  check_timestep();
+  require_no_coupled_particles();
+}
+
+void FixLbMbb::check_box_unchanged() const
+{
+  const lbdem::BoxDescription now = describe_box();
+  for (int a = 0; a < 3; ++a)
+    if (!relative_match(now.lo[a], box_.lo[a], 1e-12) || !relative_match(now.hi[a], box_.hi[a], 1e-12))
+      fail(format("the box changed in %c since the fix was defined (%g..%g m, now %g..%g m); the "
+                  "lattice cannot follow: unfix and define the fix again",
+                  axis_name[a], box_.lo[a], box_.hi[a], now.lo[a], now.hi[a]));
+}
+
+void FixLbMbb::check_timestep() const
+{
+  // DESIGN.md, "One LBM step": LIGGGHTS' timestep is dt_LBM / lambda.
+  const double wanted = units_->dt() / options_.subcycle;
+  if (!relative_match(update->dt, wanted, 1e-6))
+    fail(format("the timestep is %.10g s, but with dt_LBM = %.10g s and subcycle %d it must be "
+                "dt_LBM / subcycle = %.10g s: use 'timestep %.10g'",
+                update->dt, units_->dt(), options_.subcycle, wanted, wanted));
+}
+
+void FixLbMbb::require_no_coupled_particles() const
+{
+  const bigint n = coupled_particle_count();
+  if (n > 0)
+    fail(format("group '%s' holds " BIGINT_FORMAT " atom(s), but particle coupling not implemented "
+                "yet: this version runs the fluid alone (use a group without atoms)",
+                group->names[igroup], n));
+}
+
+/* ----------------------------------------------------------------------
+   time stepping
+------------------------------------------------------------------------- */
+
+void FixLbMbb::setup(int)
+{
+  run_first_lbm_step_ = lattice_->time();
+  run_meter_.reset();
+  interval_meter_.reset();
+  if (options_.thermo > 0) print_progress_header();
+}
+
+void FixLbMbb::end_of_step()
+{
+  advance_fluid_one_step();
+  if (options_.thermo > 0 && lattice_->time() % options_.thermo == 0) print_progress();
+}
+
+void FixLbMbb::advance_fluid_one_step()
+{
+  const bool particles = coupled_particle_count() > 0;
+  if (particles) {
+    map_particles_to_lattice();
+    apply_cell_transitions();
+  }
+  step_lattice();
+  if (particles) {
+    collect_link_forces();
+    hand_forces_to_dem();
+  }
+}
+
+bigint FixLbMbb::coupled_particle_count() const
+{
+  return group->count(igroup);
+}
+
+void FixLbMbb::step_lattice()
+{
+  const long cells = lattice_->fluid_cells();
+  interval_meter_.start();
+  run_meter_.start();
+  try {
+    lattice_->step(1);
+  } catch (const lbm::StabilityError &e) {
+    const double x = geometry_.origin[0] + (e.x + 0.5) * geometry_.dx;
+    const double y = geometry_.origin[1] + (e.y + 0.5) * geometry_.dx;
+    const double z = geometry_.dimension == 3 ? geometry_.origin[2] + (e.z + 0.5) * geometry_.dx : 0.0;
+    // The lattice's advice is in lattice units (at a fixed lattice force a
+    // larger tau slows the fluid); at a fixed SI force the lattice force is
+    // G dt^2 / (rho dx), so a shorter dt_LBM is what helps.
+    const std::string advice =
+        e.quantity == "mach" ? "; in the deck's terms: lower gradP/force, or lower tau or dx (a shorter "
+                               "dt_LBM), or raise mach_limit"
+                             : "";
+    fail(format("%s [DEM step " BIGINT_FORMAT ", cell centre at (%g, %g, %g) m]%s", e.what(),
+                update->ntimestep, x, y, z, advice.c_str()));
+  } catch (const std::exception &e) {
+    fail(format("LBM step failed at DEM step " BIGINT_FORMAT ": %s", update->ntimestep, e.what()));
+  }
+  interval_meter_.stop(cells);
+  run_meter_.stop(cells);
+}
+
+void FixLbMbb::map_particles_to_lattice() { particle_coupling_missing("mapping particles to cells"); }
+void FixLbMbb::apply_cell_transitions() { particle_coupling_missing("cell transitions"); }
+void FixLbMbb::collect_link_forces() { particle_coupling_missing("link forces"); }
+void FixLbMbb::hand_forces_to_dem() { particle_coupling_missing("forces on the particles"); }
+
+void FixLbMbb::particle_coupling_missing(const char *piece) const
+{
+  fail(format("group '%s' holds atoms, but particle coupling not implemented yet (%s)",
+              group->names[igroup], piece));
+}
+
+void FixLbMbb::post_run()
+{
+  const long steps = lattice_->time() - run_first_lbm_step_;
+  message(format("run done: %ld LBM steps (%ld in total, fluid time %.6g s), fluid kernel %.4g s, %.4g MLUPS",
+                 steps, lattice_->time(), units_->time_to_si(double(lattice_->time())),
+                 run_meter_.seconds(), run_meter_.mlups()));
+}
+
+double FixLbMbb::compute_vector(int n)
+{
+  switch (n) {
+    case 0: return double(lattice_->time());
+    case 1: return units_->time_to_si(double(lattice_->time()));
+    case 2: return lbdem::max_lattice_speed(*lattice_);
+    case 3: return expected_u_max_lattice_;
+  }
+  return 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   output
+------------------------------------------------------------------------- */
+
+void FixLbMbb::print_progress_header()
+{
+  message(format("%10s %12s %14s %14s %10s %10s", "LBM step", "DEM step", "time [s]", "max|u| [lat]",
+                 "Mach", "MLUPS"));
+}
+
+void FixLbMbb::print_progress()
+{
+  const double u = lbdem::max_lattice_speed(*lattice_);
+  message(format("%10ld %12" PRId64 " %14.6g %14.6g %10.4g %10.4g", lattice_->time(),
+                 int64_t(update->ntimestep), units_->time_to_si(double(lattice_->time())), u,
+                 lbdem::lattice_mach(u), interval_meter_.mlups()));
+  interval_meter_.reset();
+}
+
+void FixLbMbb::message(const std::string &text) const
+{
+  if (comm->me != 0) return;
+  const std::string line = "fix lb/mbb: " + text + "\n";
+  // Flushed, so progress shows while a long run goes on (stdout to a file
+  // is block-buffered).
+  if (screen) {
+    std::fputs(line.c_str(), screen);
+    std::fflush(screen);
+  }
+  if (logfile) {
+    std::fputs(line.c_str(), logfile);
+    std::fflush(logfile);
+  }
+}
+
+void FixLbMbb::warning(const std::string &text) const
+{
+  if (comm->me == 0) error->warning(FLERR, ("Fix lb/mbb: " + text).c_str());
+}
+
+void FixLbMbb::fail(const std::string &text) const
+{
+  error->all(FLERR, ("Fix lb/mbb: " + text).c_str());
+  throw std::logic_error("unreachable: error->all() returned");  // error->all() does not return
+}

@@ -1,0 +1,98 @@
+#include "lattice_geometry.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "input_error.h"
+
+namespace lbdem {
+
+namespace {
+
+const char axis_name[3] = {'x', 'y', 'z'};
+
+int whole_cells(double length, double dx, int axis) {
+  const double ratio = length / dx;
+  const double n = std::round(ratio);
+  if (n >= 1.0 && std::abs(ratio - n) <= whole_cells_tolerance * ratio && n < 2.0e9)
+    return int(n);
+  std::ostringstream m;
+  m.precision(10);
+  m << "box length in " << axis_name[axis] << " is " << length << " m, which is " << ratio
+    << " cells of dx = " << dx << " m; it must be a whole number of cells (relative tolerance "
+    << whole_cells_tolerance << ")";
+  if (n >= 1.0 && n < 2.0e9)
+    m << ": use dx = " << length / n << " m (" << n << " cells) or a box length of " << n * dx
+      << " m";
+  throw InputError(m.str());
+}
+
+}  // namespace
+
+lbm::Stencil default_stencil(int dimension) {
+  return dimension == 2 ? lbm::Stencil::D2Q9 : lbm::Stencil::D3Q19;
+}
+
+const char* face_kind_name(lbm::FaceBoundary::Kind kind) {
+  switch (kind) {
+    case lbm::FaceBoundary::Periodic: return "periodic";
+    case lbm::FaceBoundary::Wall: return "walls";
+    case lbm::FaceBoundary::MovingWall: return "moving walls";
+  }
+  return "?";
+}
+
+LatticeGeometry lattice_geometry_for_box(const BoxDescription& box, lbm::Stencil stencil,
+                                         double dx) {
+  const int needed_dimension = stencil == lbm::Stencil::D2Q9 ? 2 : 3;
+  if (box.dimension != needed_dimension) {
+    std::ostringstream m;
+    m << "lattice " << lbm::to_string(stencil) << " needs 'dimension " << needed_dimension
+      << "', but the simulation has dimension " << box.dimension << " (use lattice "
+      << lbm::to_string(default_stencil(box.dimension)) << ")";
+    throw InputError(m.str());
+  }
+  if (box.triclinic) throw InputError("the simulation box is triclinic; the lattice needs an orthogonal box");
+  if (!(dx > 0.0) || !std::isfinite(dx)) {
+    std::ostringstream m;
+    m << "dx = " << dx << " must be > 0";
+    throw InputError(m.str());
+  }
+
+  LatticeGeometry g;
+  g.stencil = stencil;
+  g.dimension = box.dimension;
+  g.dx = dx;
+  g.origin = box.lo;
+  const int lattice_axes = needed_dimension;
+  for (int a = 0; a < 3; ++a) {
+    if (a >= lattice_axes) {  // the z of a D2Q9 slab: one cell, periodic
+      g.cells[a] = 1;
+      g.faces[2 * a].kind = g.faces[2 * a + 1].kind = lbm::FaceBoundary::Periodic;
+      continue;
+    }
+    for (int side = 0; side < 2; ++side) {
+      const BoxFaceKind kind = box.faces[2 * a + side];
+      if (kind == BoxFaceKind::ShrinkWrapped) {
+        std::ostringstream m;
+        m << "the " << (side == 0 ? "lower" : "upper") << ' ' << axis_name[a]
+          << " face of the box is shrink-wrapped (boundary s or m); the lattice needs a box that "
+             "does not move: use boundary p or f";
+        throw InputError(m.str());
+      }
+      g.faces[2 * a + side].kind =
+          kind == BoxFaceKind::Periodic ? lbm::FaceBoundary::Periodic : lbm::FaceBoundary::Wall;
+    }
+    if (g.faces[2 * a].kind != g.faces[2 * a + 1].kind) {
+      std::ostringstream m;
+      m << "the box is periodic on one " << axis_name[a] << " face only";
+      throw InputError(m.str());
+    }
+  }
+  // Cell counts after the faces: LIGGGHTS pads a shrink-wrapped box, which
+  // would otherwise be reported as a fractional cell count.
+  for (int a = 0; a < lattice_axes; ++a) g.cells[a] = whole_cells(box.hi[a] - box.lo[a], dx, a);
+  return g;
+}
+
+}  // namespace lbdem

@@ -1,0 +1,133 @@
+#include "lb_mbb_options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+#include "input_error.h"
+
+namespace lbdem {
+
+namespace {
+
+const char* const known_keywords =
+    "dx, rho, nu, tau, dt, gradP, force, lattice, collision, magic, subcycle, mach_limit, thermo";
+
+[[noreturn]] void fail(const std::string& message) { throw InputError(message); }
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+double parse_number(const std::string& keyword, const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
+    fail("keyword " + quoted(keyword) + " needs a number, got " + quoted(text));
+  return v;
+}
+
+long parse_integer(const std::string& keyword, const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
+    fail("keyword " + quoted(keyword) + " needs an integer, got " + quoted(text));
+  return v;
+}
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+double positive(const std::string& keyword, const std::string& text, const char* unit) {
+  const double v = parse_number(keyword, text);
+  if (!(v > 0.0)) fail(keyword + " = " + text + " must be > 0 " + unit);
+  return v;
+}
+
+}  // namespace
+
+LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
+  LbMbbOptions o;
+  std::set<std::string> seen;
+  bool magic_given = false;
+
+  std::size_t i = 0;
+  while (i < words.size()) {
+    const std::string& key = words[i];
+    // How many values each keyword takes; anything else is unknown.
+    int count = 1;
+    if (key == "force") count = 3;
+    else if (key != "dx" && key != "rho" && key != "nu" && key != "tau" && key != "dt" &&
+             key != "gradP" && key != "lattice" && key != "collision" && key != "magic" &&
+             key != "subcycle" && key != "mach_limit" && key != "thermo")
+      fail("unknown keyword " + quoted(key) + " (keywords: " + known_keywords + ")");
+    if (!seen.insert(key).second) fail("keyword " + quoted(key) + " is given twice");
+    if (words.size() - i - 1 < std::size_t(count)) {
+      std::ostringstream m;
+      m << "keyword " << quoted(key) << " needs " << count << (count == 1 ? " value" : " values")
+        << ", got " << words.size() - i - 1;
+      fail(m.str());
+    }
+    const std::string& v = words[i + 1];
+
+    if (key == "dx") o.dx = positive(key, v, "[m]");
+    else if (key == "rho") o.rho = positive(key, v, "[kg/m^3]");
+    else if (key == "nu") o.nu = positive(key, v, "[m^2/s]");
+    else if (key == "dt") o.dt = positive(key, v, "[s]");
+    else if (key == "tau") {
+      const double tau = parse_number(key, v);
+      if (!(tau > 0.5))
+        fail("tau = " + v + " must be > 1/2: the lattice viscosity nu_lattice = (tau - 1/2)/3 "
+             "must be positive");
+      o.tau = tau;
+    } else if (key == "gradP") {
+      o.drive = LbMbbOptions::Drive::PressureGradient;
+      o.force = {parse_number(key, v), 0.0, 0.0};
+    } else if (key == "force") {
+      o.drive = LbMbbOptions::Drive::ForceDensity;
+      for (int a = 0; a < 3; ++a) o.force[a] = parse_number(key, words[i + 1 + a]);
+    } else if (key == "lattice") {
+      if (v == "D2Q9" || v == "d2q9") o.stencil = lbm::Stencil::D2Q9;
+      else if (v == "D3Q19" || v == "d3q19") o.stencil = lbm::Stencil::D3Q19;
+      else fail("lattice " + quoted(v) + " is not known (D2Q9 or D3Q19)");
+    } else if (key == "collision") {
+      if (v == "bgk") o.collision = lbm::Collision::BGK;
+      else if (v == "trt") o.collision = lbm::Collision::TRT;
+      else fail("collision " + quoted(v) + " is not known (bgk or trt)");
+    } else if (key == "magic") {
+      o.magic = positive(key, v, "(TRT magic parameter Lambda)");
+      magic_given = true;
+    } else if (key == "subcycle") {
+      const long n = parse_integer(key, v);
+      if (n < 1 || n > 1000000) fail("subcycle = " + v + " must be an integer >= 1 (DEM steps per LBM step)");
+      o.subcycle = int(n);
+    } else if (key == "mach_limit") {
+      o.mach_limit = positive(key, v, "(lattice Mach number |u|/c_s)");
+    } else if (key == "thermo") {
+      const long n = parse_integer(key, v);
+      if (n < 0) fail("thermo = " + v + " must be >= 0 (LBM steps between progress lines; 0 = none)");
+      o.thermo = n;
+    }
+    i += 1 + count;
+  }
+
+  for (const char* required : {"dx", "rho", "nu"})
+    if (!seen.count(required)) fail(std::string("missing keyword '") + required + "'");
+  if (o.tau && o.dt)
+    fail("give either tau or dt, not both (got tau " + number_text(*o.tau) + " and dt " +
+         number_text(*o.dt) + ")");
+  if (!o.tau && !o.dt) fail("missing keyword 'tau' or 'dt' (the LBM time step follows from either)");
+  if (seen.count("gradP") && seen.count("force"))
+    fail("give either gradP or force, not both");
+  if (magic_given && o.collision != lbm::Collision::TRT)
+    fail("keyword 'magic' (= " + number_text(o.magic) + ") is a TRT parameter: it needs 'collision trt'");
+  return o;
+}
+
+}  // namespace lbdem

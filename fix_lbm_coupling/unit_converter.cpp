@@ -1,0 +1,46 @@
+#include "unit_converter.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace lbdem {
+
+namespace {
+
+void require_positive(const char* name, double value) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    std::ostringstream m;
+    m << "lbdem::UnitConverter: " << name << " = " << value << " must be finite and > 0";
+    throw std::invalid_argument(m.str());
+  }
+}
+
+}  // namespace
+
+// Liu & Wu Eq. 5 solved for dt or tau (see unit_converter.h).
+double tau_from_dt(double dx, double nu, double dt) { return 0.5 + 3.0 * nu * dt / (dx * dx); }
+double dt_from_tau(double dx, double nu, double tau) { return (tau - 0.5) * dx * dx / (3.0 * nu); }
+double nu_lattice_from_tau(double tau) { return (tau - 0.5) / 3.0; }
+
+UnitConverter UnitConverter::from_tau(double dx, double rho_f, double nu, double tau) {
+  require_positive("dx", dx);
+  require_positive("rho_f", rho_f);
+  require_positive("nu", nu);
+  if (!(tau > 0.5) || !std::isfinite(tau)) {
+    std::ostringstream m;
+    m << "lbdem::UnitConverter: tau = " << tau << " must be finite and > 1/2";
+    throw std::invalid_argument(m.str());
+  }
+  return UnitConverter(dx, rho_f, nu, dt_from_tau(dx, nu, tau), tau);
+}
+
+UnitConverter UnitConverter::from_dt(double dx, double rho_f, double nu, double dt) {
+  require_positive("dx", dx);
+  require_positive("rho_f", rho_f);
+  require_positive("nu", nu);
+  require_positive("dt", dt);
+  return UnitConverter(dx, rho_f, nu, dt, tau_from_dt(dx, nu, dt));
+}
+
+}  // namespace lbdem

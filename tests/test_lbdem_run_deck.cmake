@@ -1,0 +1,70 @@
+# Runs lbdem on one input deck and checks its exit status and its output
+# (screen; the log is switched off). Used by the lbdem_* tests, see
+# tests/fix/lbdem_tests.cmake.
+#
+#   cmake -DLBDEM=<lbdem executable> -DDECK=<input deck> -DDECKS=<deck folder>
+#         -DEXPECT=success|failure -DPATTERNS=<regex>[;<regex>...]
+#         [-DVARS=<name>;<value>;...] -P test_lbdem_run_deck.cmake
+#
+# success: exit status 0, no "ERROR" line, every pattern found.
+# failure: non-zero exit status, an "ERROR: Fix lb/mbb:" line, every pattern
+#          found (the message must say what is wrong).
+foreach(required LBDEM DECK DECKS EXPECT PATTERNS)
+  if(NOT DEFINED ${required})
+    message(FATAL_ERROR "test_lbdem_run_deck.cmake: -D${required}=... is required")
+  endif()
+endforeach()
+
+# The lists arrive with escaped separators (see lbdem_deck_test()).
+string(REPLACE "\\;" ";" PATTERNS "${PATTERNS}")
+string(REPLACE "\\;" ";" VARS "${VARS}")
+
+set(var_args "")
+list(LENGTH VARS nvars)
+if(nvars GREATER 0)
+  math(EXPR last "${nvars} - 1")
+  foreach(i RANGE 0 ${last} 2)
+    math(EXPR j "${i} + 1")
+    list(GET VARS ${i} name)
+    list(GET VARS ${j} value)
+    list(APPEND var_args -var ${name} ${value})
+  endforeach()
+endif()
+
+execute_process(
+  COMMAND ${LBDEM} -in ${DECK} -log none -echo screen -var decks ${DECKS} ${var_args}
+  RESULT_VARIABLE status
+  OUTPUT_VARIABLE output
+  ERROR_VARIABLE output
+  TIMEOUT 600)
+message("${output}")
+message("-- lbdem exit status: ${status}")
+
+set(problems "")
+if(EXPECT STREQUAL "success")
+  if(NOT status EQUAL 0)
+    string(APPEND problems "\n  expected exit status 0, got ${status}")
+  endif()
+  if(output MATCHES "(^|\n)ERROR")
+    string(APPEND problems "\n  the output has an ERROR line")
+  endif()
+elseif(EXPECT STREQUAL "failure")
+  if(status EQUAL 0)
+    string(APPEND problems "\n  expected a non-zero exit status, got 0")
+  endif()
+  if(NOT output MATCHES "ERROR: Fix lb/mbb:")
+    string(APPEND problems "\n  no 'ERROR: Fix lb/mbb:' line")
+  endif()
+else()
+  message(FATAL_ERROR "EXPECT must be success or failure, not '${EXPECT}'")
+endif()
+foreach(pattern IN LISTS PATTERNS)
+  if(NOT output MATCHES "${pattern}")
+    string(APPEND problems "\n  missing: ${pattern}")
+  endif()
+endforeach()
+
+if(problems)
+  message(FATAL_ERROR "${DECK}:${problems}")
+endif()
+message("-- ${DECK}: ${EXPECT} as expected, all patterns found")
