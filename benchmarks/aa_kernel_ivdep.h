@@ -9,7 +9,10 @@
 // independent, as the AA pattern guarantees), g[] is scalarised and the loop
 // vectorises. The _zmm version also asks for 512-bit vectors: -march=native
 // on this CPU prefers 256-bit ones (-mprefer-vector-width=256).
-// Everything else (pointer set-up, collision, traffic) is unchanged.
+// Everything else (pointer set-up, collision, traffic) is unchanged. The
+// collision code must be fully unrolled and inlined for the loop to
+// vectorise: kernel_variant_ivdep.cpp, the only file that includes this
+// header, is compiled with GCC parameters that ensure it (see there).
 #pragma once
 
 #include <cstdint>

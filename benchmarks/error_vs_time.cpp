@@ -20,8 +20,8 @@
 // Decaying shear wave (D2Q9, N x N periodic, u_x = U sin(2 pi y / N) at
 //   t = 0, run to one decay time t_d = N^2 / (4 pi^2 nu)):
 //   error = max |u - u_exact(t_d)| / (U e^{-1}),
-//   decay_rate_error = |nu_measured / nu - 1|, nu_measured from the decay of
-//   the sin mode between t_d / 4 and t_d.
+//   decay_rate_error = nu_measured / nu - 1 (signed), nu_measured from the
+//   decay of the sin mode between t_d / 4 and t_d.
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -57,7 +57,7 @@ struct Result {
   long steps;
   double seconds;
   double error;
-  double rate_error;  // shear wave only (negative: not applicable)
+  double rate_error;  // shear wave only (NaN: not applicable)
   std::string status;
 };
 
@@ -89,7 +89,7 @@ Result run_poiseuille(int D, const Setting& s, const Params& p) {
   const double diffusive_time = double(D) * D / nu;
   const long cap = long(p.cap * diffusive_time);
   const long stall_window = std::max(long(diffusive_time), 10 * p.check_steps);
-  Result r{0, 0.0, 0.0, -1.0, "step cap"};
+  Result r{0, 0.0, 0.0, std::nan(""), "step cap"};
   double previous = 0.0, best_change = 1e300;
   long best_step = 0;
   const double t0 = bench::wall_seconds();
@@ -150,7 +150,7 @@ Result run_shear_wave(int N, const Setting& s, const Params& p) {
   const lbm::Fields f = lat->fields();
   const double a_end = bench::shear_wave_amplitude(f);
   const double nu_measured = std::log(a_first / a_end) / (k * k * double(t_end - t_first));
-  r.rate_error = std::abs(nu_measured / nu - 1.0);
+  r.rate_error = nu_measured / nu - 1.0;
   const double amplitude = U * std::exp(-nu * k * k * double(t_end));
   for (int y = 0; y < N; ++y) {
     const double exact = bench::shear_wave_velocity(U, nu, N, y + 0.5, double(t_end));
@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
                "has not halved within one diffusive time D^2/nu; cap " << p.cap << " D^2/nu.\n"
             << "  error = max |u - u_exact| / U_max; strip of " << p.strip << " periodic cells.\n"
             << "Shear wave: " << p.decay_times << " decay time(s) N^2/(4 pi^2 nu); error = max |u - u_exact| "
-               "/ current analytic amplitude;\n  decay_rate_error = |nu_measured / nu - 1|.\n"
+               "/ current analytic amplitude;\n  decay_rate_error = nu_measured / nu - 1.\n"
             << "wall_seconds: stepping time (and steady-state checks) only, " << p.threads
             << " thread(s).\n\n";
 
@@ -215,7 +215,7 @@ int main(int argc, char** argv) {
           const Result r = poiseuille ? run_poiseuille(int(n), s, p) : run_shear_wave(int(n), s, p);
           table.add_row({flow, lbm::to_string(s.collision), pw, std::to_string(n),
                          std::to_string(r.steps), bench::fixed(r.seconds, 6), bench::sci(r.error, 3),
-                         r.rate_error < 0 ? "" : bench::sci(r.rate_error, 3), r.status});
+                         std::isnan(r.rate_error) ? "" : bench::sci(r.rate_error, 3), r.status});
         }
       }
   }

@@ -1,8 +1,8 @@
 // bench_kernel_variants: the library's AA kernel against prototype variants
-// (aa_kernel_ivdep.h, kernel_variant_ivdep.cpp) on the same periodic lattice, with the STREAM
-// bandwidth of the same run. It exists to measure suggested changes to
-// lbm_solver/src/aa_kernel.h before they are made; it reads the library's
-// internal headers and is not an example of the public API.
+// (aa_kernel_ivdep.h, kernel_variant_ivdep.cpp) on the same periodic
+// lattice, with the STREAM bandwidth of the same run. It exists to measure
+// suggested changes to the library's kernel before they are made; it reads
+// the library's internal headers and is not an example of the public API.
 #include <iostream>
 #include <string>
 #include <vector>

@@ -27,10 +27,20 @@ mkdir -p "$out"
 bin="$build/benchmarks"
 { uname -a; lscpu | grep -E 'Model name|^CPU\(s\)|L2|L3'; uptime; } > "$out/machine.txt"
 
-"$bin/bench_mlups" --csv "$out/mlups.csv" | tee "$out/mlups.txt"
-"$bin/bench_kernel_variants" --csv "$out/kernel_variants.csv" | tee "$out/kernel_variants.txt"
-"$bin/bench_error_vs_time" --csv "$out/error_vs_time.csv" | tee "$out/error_vs_time.txt"
+# Runs one benchmark, its table to the screen and to NAME.txt.
+run() {
+  local name="$1"
+  shift
+  local start=$SECONDS
+  "$bin/$name" "$@" | tee "$out/${name#bench_}.txt"
+  echo "[$name: $((SECONDS - start)) s]" | tee -a "$out/machine.txt"
+}
+
+run bench_mlups --csv "$out/mlups.csv"
+run bench_kernel_variants --csv "$out/kernel_variants.csv"
+run bench_error_vs_time --csv "$out/error_vs_time.csv"
 "$python" "$here/plot_error_vs_time.py" "$out/error_vs_time.csv" "$out/error_vs_time.png"
-"$bin/bench_stability_map" --csv "$out/stability_map.csv" | tee "$out/stability_map.txt"
+run bench_stability_map --csv "$out/stability_map.csv"
 "$python" "$here/plot_stability_map.py" "$out/stability_map.csv" "$out/stability_map.png"
+uptime >> "$out/machine.txt"  # load during the run: these are timings
 echo "results in $out"

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <iomanip>
 #include <new>
+#include <ostream>
 
 #include "timing.h"
 
@@ -131,13 +133,6 @@ double StreamBandwidth::measure(StreamKernel kernel, int threads, int repeats) {
   }
   return 2.0 * sizeof(double) * double(n_) / best;
 }
-
-}  // namespace bench
-
-#include <iomanip>
-#include <ostream>
-
-namespace bench {
 
 StreamFigures measure_stream_figures(std::size_t array_bytes, const std::vector<int>& threads,
                                      int repeats, std::ostream& out) {

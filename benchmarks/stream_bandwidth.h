@@ -15,7 +15,8 @@
 #pragma once
 
 #include <cstddef>
-#include <memory>
+#include <iosfwd>
+#include <map>
 #include <vector>
 
 namespace bench {
@@ -44,13 +45,6 @@ class StreamBandwidth {
   double* a_;
   double* b_;
 };
-
-}  // namespace bench
-
-#include <iosfwd>
-#include <map>
-
-namespace bench {
 
 // Bandwidth of each kernel (bytes/s) for each thread count.
 struct StreamFigures {

@@ -54,6 +54,7 @@ add_library(lbdem_coupling_core STATIC
   lattice_geometry.cpp
   lb_mbb_options.cpp
   fluid_progress.cpp
+  wall_lubrication.cpp
 )
 target_include_directories(lbdem_coupling_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lbdem_coupling_core PUBLIC lbm_solver)
@@ -67,6 +68,8 @@ target_link_libraries(lbdem_pack PRIVATE lbdem_packing)
 
 add_library(fix_lbm_coupling STATIC
   fix_lb_mbb.cpp
+  fix_lb_mbb_particles.cpp
+  fix_lb_mbb_atoms.cpp
   lbdem_styles.cpp
   liggghts_private_access.cpp
 )

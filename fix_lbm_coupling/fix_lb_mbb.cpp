@@ -13,29 +13,21 @@
 #include "domain.h"
 #include "error.h"
 #include "group.h"
+#include "memory.h"
+#include "atom.h"
 #include "input_error.h"
+#include "text_format.h"
 #include "lbm/lattice.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
+using lbdem::format;
+
 namespace {
 
 const char axis_name[3] = {'x', 'y', 'z'};
-
-std::string format(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-std::string format(const char *fmt, ...) {
-  va_list args, again;
-  va_start(args, fmt);
-  va_copy(again, args);
-  const int n = std::vsnprintf(nullptr, 0, fmt, args);
-  va_end(args);
-  std::string text(n > 0 ? std::size_t(n) : 0, '\0');
-  if (n > 0) std::vsnprintf(text.data(), text.size() + 1, fmt, again);
-  va_end(again);
-  return text;
-}
 
 bool relative_match(double a, double b, double tolerance) {
   return std::abs(a - b) <= tolerance * std::max(std::abs(a), std::abs(b));
@@ -56,19 +48,26 @@ FixLbMbb::FixLbMbb(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   // the steps that are multiples of nevery.
   nevery = options_.subcycle;
 
+  setup_particle_coupling();
+
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 10;
   global_freq = 1;
   extvector = 0;
 
   report_setup();
 }
 
-FixLbMbb::~FixLbMbb() = default;
+FixLbMbb::~FixLbMbb()
+{
+  atom->delete_callback(id, 0);
+  memory->destroy(hydro_);
+  memory->destroy(ghost_motion_);
+}
 
 int FixLbMbb::setmask()
 {
-  return END_OF_STEP;
+  return END_OF_STEP | POST_FORCE;
 }
 
 /* ----------------------------------------------------------------------
@@ -127,8 +126,27 @@ void FixLbMbb::build_lattice()
 
   // Body force density: G [N/m^3] -> G dt^2 / (rho_f dx) (unit_converter.h).
   for (int a = 0; a < 3; ++a) lattice_force_[a] = units_->force_density_to_lattice(options_.force[a]);
+  // Gravity along walled axes: the fluid's weight, held by its hydrostatic
+  // pressure; along periodic axes it is balanced per LBM step instead.
+  for (int a = 0; a < 3; ++a) {
+    if (options_.gravity[a] == 0.0) continue;
+    if (a < geometry_.dimension && geometry_.faces[2 * a].kind != lbm::FaceBoundary::Periodic)
+      lattice_force_[a] += units_->force_density_to_lattice(options_.rho * options_.gravity[a]);
+    else
+      balanced_gravity_[a] = options_.gravity[a];
+  }
   if (geometry_.dimension == 2 && lattice_force_[2] != 0.0)
     fail(format("force has a z component (%g N/m^3) in a 2D (D2Q9) simulation", options_.force[2]));
+
+  for (int f = 0; f < 6; ++f) {
+    if (!options_.wall_velocity[std::size_t(f)]) continue;
+    lbm::FaceBoundary &face = geometry_.faces[std::size_t(f)];
+    static const char *const names[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+    if (face.kind == lbm::FaceBoundary::Periodic)
+      fail(format("wall_velocity %s: that face is periodic, not a wall (use 'boundary f' there)", names[f]));
+    face.kind = lbm::FaceBoundary::MovingWall;
+    for (int a = 0; a < 3; ++a) face.velocity[a] = units_->velocity_to_lattice((*options_.wall_velocity[std::size_t(f)])[a]);
+  }
 
   lbm::Config cfg;
   cfg.stencil = geometry_.stencil;
@@ -141,6 +159,7 @@ void FixLbMbb::build_lattice()
   cfg.magic = options_.magic;
   cfg.body_force = lattice_force_;
   cfg.watchdog.mach_limit = options_.mach_limit;
+  cfg.threads = options_.threads;
   try {
     lattice_ = lbm::make_lattice(cfg);
   } catch (const std::exception &e) {
@@ -243,7 +262,7 @@ void FixLbMbb::init()
 {
   check_box_unchanged();
   check_timestep();
-  require_no_coupled_particles();
+  check_particles();
 }
 
 void FixLbMbb::check_box_unchanged() const
@@ -266,21 +285,14 @@ void FixLbMbb::check_timestep() const
                 update->dt, units_->dt(), options_.subcycle, wanted, wanted));
 }
 
-void FixLbMbb::require_no_coupled_particles() const
-{
-  const bigint n = coupled_particle_count();
-  if (n > 0)
-    fail(format("group '%s' holds " BIGINT_FORMAT " atom(s), but particle coupling not implemented "
-                "yet: this version runs the fluid alone (use a group without atoms)",
-                group->names[igroup], n));
-}
-
 /* ----------------------------------------------------------------------
    time stepping
 ------------------------------------------------------------------------- */
 
-void FixLbMbb::setup(int)
+void FixLbMbb::setup(int vflag)
 {
+  check_ghost_cutoff();
+  post_force(vflag);
   run_first_lbm_step_ = lattice_->time();
   run_meter_.reset();
   interval_meter_.reset();
@@ -295,16 +307,12 @@ void FixLbMbb::end_of_step()
 
 void FixLbMbb::advance_fluid_one_step()
 {
-  const bool particles = coupled_particle_count() > 0;
-  if (particles) {
-    map_particles_to_lattice();
-    apply_cell_transitions();
-  }
+  // Without particles the coupling maps an empty list: no links, no passes.
+  map_particles_to_lattice();
+  balance_gravity();
   step_lattice();
-  if (particles) {
-    collect_link_forces();
-    hand_forces_to_dem();
-  }
+  collect_link_forces();
+  hand_forces_to_dem();
 }
 
 bigint FixLbMbb::coupled_particle_count() const
@@ -339,17 +347,6 @@ void FixLbMbb::step_lattice()
   run_meter_.stop(cells);
 }
 
-void FixLbMbb::map_particles_to_lattice() { particle_coupling_missing("mapping particles to cells"); }
-void FixLbMbb::apply_cell_transitions() { particle_coupling_missing("cell transitions"); }
-void FixLbMbb::collect_link_forces() { particle_coupling_missing("link forces"); }
-void FixLbMbb::hand_forces_to_dem() { particle_coupling_missing("forces on the particles"); }
-
-void FixLbMbb::particle_coupling_missing(const char *piece) const
-{
-  fail(format("group '%s' holds atoms, but particle coupling not implemented yet (%s)",
-              group->names[igroup], piece));
-}
-
 void FixLbMbb::post_run()
 {
   const long steps = lattice_->time() - run_first_lbm_step_;
@@ -365,6 +362,16 @@ double FixLbMbb::compute_vector(int n)
     case 1: return units_->time_to_si(double(lattice_->time()));
     case 2: return lbdem::max_lattice_speed(*lattice_);
     case 3: return expected_u_max_lattice_;
+    case 4:
+    case 5:
+    case 6: {
+      // total fluid momentum [kg m/s]: one lattice unit is rho_f dx^3 * dx/dt
+      const double unit = units_->mass_unit() * units_->velocity_to_si(1.0);
+      return unit * lattice_->total_momentum()[std::size_t(n - 4)];
+    }
+    case 7:
+    case 8:
+    case 9: return held_force_total(n - 7);
   }
   return 0.0;
 }

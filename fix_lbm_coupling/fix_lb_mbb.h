@@ -8,8 +8,12 @@
    and converted by lbdem::UnitConverter. Documentation:
    fix_lbm_coupling/doc/fix_lb_mbb.md.
 
-   Implemented: the fluid alone (a pure-fluid channel or box). Not yet: the
-   particle coupling; a group holding atoms stops the run with an error.
+   The atoms of the fix group are resolved particles: each LBM step maps
+   them (owned and ghost atoms, so periodic images count) onto the lattice
+   through lbm::ParticleCoupling, and the force and torque of that step,
+   summed onto the owners by reverse communication, are held and added at
+   every DEM step (post_force) with the particle-wall lubrication
+   correction.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -24,9 +28,13 @@ FixStyle(lb/mbb,FixLbMbb)
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "channel_flow_estimate.h"
 #include "fix.h"
+#include "lbm/lubrication.h"
+#include "lbm/particles.h"
+#include "wall_lubrication.h"
 #include "fluid_progress.h"
 #include "lattice_geometry.h"
 #include "lb_mbb_options.h"
@@ -48,9 +56,24 @@ class FixLbMbb : public Fix {
   void setup(int) override;
   void end_of_step() override;
   void post_run() override;
+  void post_force(int) override;
+
+  // Per-atom storage of the held loads (see fix_lb_mbb_atoms.cpp).
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  // Forward: velocities of ghost atoms; reverse: their loads to the owners.
+  int pack_comm(int, int *, double *, int, int *) override;
+  void unpack_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   // 1: LBM steps done, 2: fluid time [s], 3: largest lattice speed,
   // 4: expected centre-line speed of the particle-free channel (lattice; 0 if
-  // the geometry is not a planar channel).
+  // the geometry is not a planar channel), 5-7: total fluid momentum [kg m/s],
+  // 8-10: total held hydrodynamic force on the particles [N] (the momentum
+  // the coming sub-cycle hands over is dt_LBM times it).
   double compute_vector(int) override;
 
  private:
@@ -59,27 +82,28 @@ class FixLbMbb : public Fix {
   void parse_arguments(int narg, char **arg);
   lbdem::BoxDescription describe_box() const;
   void build_lattice();
+  void setup_particle_coupling();
   void report_setup();
   void report_expected_channel_flow();
 
   // Checks at the start of every run.
   void check_box_unchanged() const;
   void check_timestep() const;
-  void require_no_coupled_particles() const;
+  void check_particles() const;
+  void check_ghost_cutoff() const;
 
-  // One LBM step (DESIGN.md, "One LBM step"). The fluid step exists; the
-  // particle steps around it are separate pieces, each in its own file once
-  // written, that these methods will call. Until then each of them stops the
-  // run: require_no_coupled_particles() refuses a group with atoms before a
-  // run starts, and atoms that arrive during a run reach these methods.
+  // One LBM step (DESIGN.md, "One LBM step"): the particle pieces live in
+  // fix_lb_mbb_particles.cpp, the lattice and coupling in lbm_solver.
   void advance_fluid_one_step();
   bigint coupled_particle_count() const;
-  void map_particles_to_lattice();  // 1: solid cells and boundary links
-  void apply_cell_transitions();    // 2: covered / uncovered cells (Aidun, Lu & Ding 1998)
+  void map_particles_to_lattice();  // 1-2: solid cells, transitions, boundary links
   void step_lattice();              // 3-4: collide, stream, bounce back (lbm::Lattice)
   void collect_link_forces();       // 4: momentum exchange on the links (Ladd 1994)
   void hand_forces_to_dem();        // 5: force and torque held over the sub-cycle
-  [[noreturn]] void particle_coupling_missing(const char *piece) const;
+  double held_force_total(int axis) const;
+  void add_lubrication();           // every DEM step: Eq. 21-22 at the walls
+  void balance_gravity();           // fluid force opposing the particles' net weight
+  double fluid_volume_of(int i) const;  // volume of fluid atom i displaces [m^3]
 
   // Output.
   void print_progress_header();
@@ -96,6 +120,26 @@ class FixLbMbb : public Fix {
   std::optional<lbdem::ChannelAxes> channel_;
   double expected_u_max_lattice_ = 0.0;
   std::unique_ptr<lbm::Lattice> lattice_;
+
+  // Particles.
+  std::unique_ptr<lbm::ParticleCoupling> coupling_;
+  std::vector<lbm::Particle> particles_;  // this LBM step's list, owned and ghost atoms
+  std::vector<int> particle_atom_;        // the atom index of each entry
+  // Per atom [SI]: 0-2 held force, 3-5 held torque, 6-8 / 9-11 force and
+  // torque of the newest LBM step (kept for force averaging).
+  static constexpr int hydro_columns = 12;
+  double **hydro_ = nullptr;
+  // Per atom: velocity and angular velocity of ghost atoms, copied from
+  // their owners just before an LBM step (LIGGGHTS' ghost velocities, if
+  // communicated at all, lag half a step).
+  double **ghost_motion_ = nullptr;
+  std::vector<lbdem::WallPlane> walls_;
+  lbm::LubricationLaw lubrication_;
+  double mu_ = 0.0;  // dynamic viscosity [Pa s]
+  // Gravity components along periodic axes are balanced (buoyancy on the
+  // particles, the opposite net weight on the fluid); the others act on
+  // the fluid as rho_f g.
+  std::array<double, 3> balanced_gravity_{0.0, 0.0, 0.0};
 
   lbdem::ThroughputMeter interval_meter_;  // since the last progress line
   lbdem::ThroughputMeter run_meter_;       // since the start of the run

@@ -13,7 +13,8 @@ namespace lbdem {
 namespace {
 
 const char* const known_keywords =
-    "dx, rho, nu, tau, dt, gradP, force, lattice, collision, magic, subcycle, mach_limit, thermo";
+    "dx, rho, nu, tau, dt, gradP, force, lattice, collision, magic, subcycle, mach_limit, thermo, "
+    "refill, exchange, force_average, lubrication, lub_cutoff, lub_min_gap, threads, gravity, wall_velocity";
 
 [[noreturn]] void fail(const std::string& message) { throw InputError(message); }
 
@@ -44,6 +45,12 @@ std::string number_text(double v) {
   return s.str();
 }
 
+bool yes_no(const std::string& keyword, const std::string& text) {
+  if (text == "yes") return true;
+  if (text == "no") return false;
+  fail("keyword " + quoted(keyword) + " takes yes or no, got " + quoted(text));
+}
+
 double positive(const std::string& keyword, const std::string& text, const char* unit) {
   const double v = parse_number(keyword, text);
   if (!(v > 0.0)) fail(keyword + " = " + text + " must be > 0 " + unit);
@@ -62,12 +69,17 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
     const std::string& key = words[i];
     // How many values each keyword takes; anything else is unknown.
     int count = 1;
-    if (key == "force") count = 3;
+    if (key == "force" || key == "gravity") count = 3;
+    else if (key == "wall_velocity") count = 4;
     else if (key != "dx" && key != "rho" && key != "nu" && key != "tau" && key != "dt" &&
              key != "gradP" && key != "lattice" && key != "collision" && key != "magic" &&
-             key != "subcycle" && key != "mach_limit" && key != "thermo")
+             key != "subcycle" && key != "mach_limit" && key != "thermo" && key != "refill" &&
+             key != "exchange" && key != "force_average" && key != "lubrication" &&
+             key != "lub_cutoff" && key != "lub_min_gap" && key != "threads" &&
+             key != "wall_velocity")
       fail("unknown keyword " + quoted(key) + " (keywords: " + known_keywords + ")");
-    if (!seen.insert(key).second) fail("keyword " + quoted(key) + " is given twice");
+    if (!seen.insert(key).second && key != "wall_velocity")
+      fail("keyword " + quoted(key) + " is given twice");
     if (words.size() - i - 1 < std::size_t(count)) {
       std::ostringstream m;
       m << "keyword " << quoted(key) << " needs " << count << (count == 1 ? " value" : " values")
@@ -113,6 +125,41 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
       const long n = parse_integer(key, v);
       if (n < 0) fail("thermo = " + v + " must be >= 0 (LBM steps between progress lines; 0 = none)");
       o.thermo = n;
+    } else if (key == "refill") {
+      if (v == "eq") o.refill = lbm::RefillMethod::Equilibrium;
+      else if (v == "eq_neq") o.refill = lbm::RefillMethod::EquilibriumNonEquilibrium;
+      else fail("refill " + quoted(v) + " is not known (eq or eq_neq)");
+    } else if (key == "exchange") {
+      if (v == "standard") o.exchange = lbm::MomentumExchange::Standard;
+      else if (v == "galilean") o.exchange = lbm::MomentumExchange::GalileanInvariant;
+      else fail("exchange " + quoted(v) + " is not known (standard or galilean)");
+    } else if (key == "force_average") {
+      o.force_average = yes_no(key, v);
+    } else if (key == "lubrication") {
+      o.lubrication = yes_no(key, v);
+    } else if (key == "lub_cutoff") {
+      o.lub_cutoff = positive(key, v, "[dx] (lubrication cut-off gap)");
+    } else if (key == "lub_min_gap") {
+      o.lub_min_gap = positive(key, v, "[dx] (smallest gap of the lubrication law)");
+    } else if (key == "wall_velocity") {
+      static const char* const faces[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+      int face = -1;
+      for (int f = 0; f < 6; ++f)
+        if (v == faces[f]) face = f;
+      if (face < 0) fail("wall_velocity face " + quoted(v) + " is not known (xlo, xhi, ylo, yhi, zlo, zhi)");
+      if (o.wall_velocity[std::size_t(face)]) fail("wall_velocity for face " + quoted(v) + " is given twice");
+      std::array<double, 3> u;
+      for (int a = 0; a < 3; ++a) u[a] = parse_number(key, words[i + 2 + a]);
+      if (u[face / 2] != 0.0)
+        fail("wall_velocity " + v + " has a component normal to the wall (" + number_text(u[face / 2]) +
+             " m/s): walls may only slide");
+      o.wall_velocity[std::size_t(face)] = u;
+    } else if (key == "gravity") {
+      for (int a = 0; a < 3; ++a) o.gravity[a] = parse_number(key, words[i + 1 + a]);
+    } else if (key == "threads") {
+      const long n = parse_integer(key, v);
+      if (n < 0 || n > 4096) fail("threads = " + v + " must be >= 0 (0: the OpenMP default)");
+      o.threads = int(n);
     }
     i += 1 + count;
   }
@@ -125,6 +172,9 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
   if (!o.tau && !o.dt) fail("missing keyword 'tau' or 'dt' (the LBM time step follows from either)");
   if (seen.count("gradP") && seen.count("force"))
     fail("give either gradP or force, not both");
+  if (o.lub_min_gap >= o.lub_cutoff)
+    fail("lub_min_gap = " + number_text(o.lub_min_gap) + " must be below lub_cutoff = " +
+         number_text(o.lub_cutoff));
   if (magic_given && o.collision != lbm::Collision::TRT)
     fail("keyword 'magic' (= " + number_text(o.magic) + ") is a TRT parameter: it needs 'collision trt'");
   return o;

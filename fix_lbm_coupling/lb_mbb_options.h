@@ -16,6 +16,22 @@
 //   subcycle N    DEM steps per LBM step, lambda (>= 1)        default: 1
 //   mach_limit M  largest lattice Mach number |u|/c_s (> 0)    default: 0.5
 //   thermo N      progress line every N LBM steps, 0 = none    default: 1000
+//   refill eq|eq_neq  how uncovered cells are refilled           default: eq
+//   exchange standard|galilean  momentum exchange on links      default: standard
+//   force_average yes|no  average the force over two LBM steps default: no
+//   lubrication yes|no  particle-wall lubrication (Eq. 21-22)  default: yes
+//   lub_cutoff H  lubrication cut-off gap h_c [dx]             default: 1
+//   lub_min_gap H smallest gap the lubrication law sees [dx]   default: 0.01
+//   threads N     OpenMP threads of the fluid, 0 = OMP default default: 0
+//   gravity gx gy gz  the gravity the deck applies to the particles
+//                 (fix gravity) [m/s^2], so the fluid can match it: along
+//                 periodic axes each particle gets its buoyancy -rho_f V g
+//                 and the fluid the opposite of the particles' net weight
+//                 (zero total force); along walled axes the fluid carries
+//                 rho_f g and builds its hydrostatic pressure   default: none
+//   wall_velocity F vx vy vz  the wall on box face F (xlo, xhi, ylo, yhi,
+//                 zlo, zhi) moves tangentially at (vx, vy, vz) [m/s]
+//                 (Couette, simple shear); repeat for more faces default: at rest
 #pragma once
 
 #include <array>
@@ -24,6 +40,7 @@
 #include <vector>
 
 #include "lbm/lattice.h"
+#include "lbm/particles.h"
 
 namespace lbdem {
 
@@ -43,6 +60,15 @@ struct LbMbbOptions {
   int subcycle = 1;
   double mach_limit = 0.5;
   long thermo = 1000;
+  lbm::RefillMethod refill = lbm::RefillMethod::Equilibrium;
+  lbm::MomentumExchange exchange = lbm::MomentumExchange::Standard;
+  bool force_average = false;
+  bool lubrication = true;
+  double lub_cutoff = 1.0;   // [dx]
+  double lub_min_gap = 0.01; // [dx]
+  int threads = 0;
+  std::array<double, 3> gravity{0.0, 0.0, 0.0};  // [m/s^2]
+  std::array<std::optional<std::array<double, 3>>, 6> wall_velocity;  // [m/s], per face
 };
 
 // Parses the words after "lb/mbb". Throws InputError.

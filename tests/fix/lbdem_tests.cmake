@@ -18,6 +18,10 @@ add_executable(test_lbdem_options ${lbdem_tests_dir}/test_lbdem_options.cpp)
 target_link_libraries(test_lbdem_options PRIVATE lbdem_coupling_core)
 add_test(NAME lbdem_options COMMAND test_lbdem_options)
 
+add_executable(test_wall_lubrication ${lbdem_tests_dir}/test_wall_lubrication.cpp)
+target_link_libraries(test_wall_lubrication PRIVATE lbdem_coupling_core)
+add_test(NAME wall_lubrication COMMAND test_wall_lubrication)
+
 add_executable(test_random_packing ${lbdem_tests_dir}/test_random_packing.cpp)
 target_link_libraries(test_random_packing PRIVATE lbdem_packing)
 add_test(NAME random_packing COMMAND test_random_packing)
@@ -90,8 +94,35 @@ lbdem_deck_test(lbdem_bad_unstable ${lbdem_decks}/in.bad_unstable failure PATTER
   "exceeds the limit 0.3"
   "DEM step [0-9]+, cell centre at \\([-0-9.e]+, [-0-9.e]+, 0\\) m")
 lbdem_deck_test(lbdem_bad_particles ${lbdem_decks}/in.bad_particles failure PATTERNS
-  "particle coupling not implemented yet")
+  "a particle of diameter 0.0022 m does not fit between the walls 0.0021 m apart along y")
 
 # The example deck, short: it must run as it is.
 lbdem_deck_test(lbdem_example_poiseuille_short ${PROJECT_SOURCE_DIR}/examples/poiseuille_fix/in.poiseuille
   success PATTERNS "Re_0 = U_mean D / nu = 4[^.0-9]" "run done: 200 LBM steps" VARS lbm_steps 200)
+
+# Physics through lbdem (LIGGGHTS integrates the particles).
+# Settling sphere (Appendix A2), quick: 50^3 box, r = 5, 6000 LBM steps
+# (about 5 relaxation times of the box-scale flow, L^2 / (4 pi^2 nu)); the
+# terminal velocity within 10 % of Stokes' law corrected for the periodic
+# images (Hasimoto 1959; Sangani & Acrivos 1982). The full Table II cases
+# (100^3, r = 5, 8, 10) need about 30000 LBM steps each: run the example
+# deck with -var N 100 -var r 5|8|10 -var steps 30000.
+lbdem_deck_test(lbdem_settling_sphere_quick ${PROJECT_SOURCE_DIR}/examples/settling_sphere/in.settling
+  success PATTERNS "settling check: PASS" VARS N 50 r 5 steps 6000)
+
+# A neutrally buoyant disk at the centre of simple shear turns at half the
+# shear rate (Stokes limit, d / H = 0.1, Re_p = 0.09, 16 cells per diameter), 2 %.
+lbdem_deck_test(lbdem_disk_in_shear ${lbdem_decks}/in.disk_in_shear
+  success PATTERNS "rotation check: PASS" VARS steps 30000)
+
+# Total momentum of fluid and particles (with the impulse still in transit
+# in LIGGGHTS' velocity-Verlet half step) is conserved to round-off: three
+# disks crossing periodic faces, no external force, plain momentum exchange.
+lbdem_deck_test(lbdem_momentum_conservation ${lbdem_decks}/in.momentum_conservation
+  success PATTERNS "momentum check: PASS")
+# The Galilean-invariant exchange and force averaging are not exactly
+# conservative: their drift is printed (the runs must complete), not bounded.
+lbdem_deck_test(lbdem_momentum_drift_galilean ${lbdem_decks}/in.momentum_conservation
+  success PATTERNS "relative drift" VARS exchange galilean)
+lbdem_deck_test(lbdem_momentum_drift_force_average ${lbdem_decks}/in.momentum_conservation
+  success PATTERNS "relative drift" VARS average yes)

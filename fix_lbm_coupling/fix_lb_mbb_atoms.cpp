@@ -1,0 +1,70 @@
+// fix lb/mbb: per-atom storage of the held hydrodynamic loads, and the
+// communication of ghost atoms (LAMMPS' per-atom fix idioms: the arrays
+// follow atoms through sorting and migration, forward communication fills
+// ghost velocities, reverse communication sums ghost loads onto owners).
+#include <cstring>
+
+#include "atom.h"
+#include "fix_lb_mbb.h"
+#include "memory.h"
+
+using namespace LAMMPS_NS;
+
+void FixLbMbb::grow_arrays(int nmax)
+{
+  memory->grow(hydro_, nmax, hydro_columns, "lb/mbb:hydro");
+  memory->grow(ghost_motion_, nmax, 6, "lb/mbb:ghost_motion");
+}
+
+void FixLbMbb::copy_arrays(int i, int j, int)
+{
+  std::memcpy(hydro_[j], hydro_[i], sizeof(double) * hydro_columns);
+}
+
+int FixLbMbb::pack_exchange(int i, double *buf)
+{
+  for (int c = 0; c < hydro_columns; ++c) buf[c] = hydro_[i][c];
+  return hydro_columns;
+}
+
+int FixLbMbb::unpack_exchange(int nlocal, double *buf)
+{
+  for (int c = 0; c < hydro_columns; ++c) hydro_[nlocal][c] = buf[c];
+  return hydro_columns;
+}
+
+// Forward: the current velocity and angular velocity of each owner.
+int FixLbMbb::pack_comm(int n, int *list, double *buf, int, int *)
+{
+  double **v = atom->v, **omega = atom->omega;
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const int i = list[k];
+    for (int a = 0; a < 3; ++a) buf[m++] = v[i][a];
+    for (int a = 0; a < 3; ++a) buf[m++] = omega[i][a];
+  }
+  return m;
+}
+
+void FixLbMbb::unpack_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; ++i)
+    for (int c = 0; c < 6; ++c) ghost_motion_[i][c] = buf[m++];
+}
+
+// Reverse: the newest load of each ghost (columns 6-11), added to its owner.
+int FixLbMbb::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; ++i)
+    for (int c = 6; c < 12; ++c) buf[m++] = hydro_[i][c];
+  return m;
+}
+
+void FixLbMbb::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; ++k)
+    for (int c = 6; c < 12; ++c) hydro_[list[k]][c] += buf[m++];
+}

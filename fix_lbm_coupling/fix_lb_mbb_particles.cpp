@@ -1,0 +1,241 @@
+// fix lb/mbb: the particle half of an LBM step and of every DEM step.
+//
+// LBM step (every `subcycle` DEM steps, end_of_step):
+//   map_particles_to_lattice  owned and ghost atoms of the group -> lattice
+//                             units -> lbm::ParticleCoupling::map (solid cells,
+//                             momentum-conserving transitions, links)
+//   step_lattice              (fix_lb_mbb.cpp)
+//   collect_link_forces       momentum exchange per atom, in SI; ghost loads
+//                             summed onto their owners (reverse communication)
+//   hand_forces_to_dem        the held load (optionally averaged over two
+//                             LBM steps) for the coming sub-cycle
+// DEM step (post_force): held load + particle-wall lubrication (Eq. 21-22).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "fix_lb_mbb.h"
+#include "group.h"
+#include "memory.h"
+#include "text_format.h"
+
+using namespace LAMMPS_NS;
+using lbdem::format;
+
+void FixLbMbb::setup_particle_coupling()
+{
+  if (!atom->sphere_flag)
+    fail("needs atom_style sphere (particles with radius, angular velocity and torque)");
+  lbm::CouplingOptions coupling;
+  coupling.refill = options_.refill;
+  coupling.exchange = options_.exchange;
+  coupling_ = std::make_unique<lbm::ParticleCoupling>(*lattice_, coupling);
+
+  comm_forward = 6;  // v, omega of ghost atoms
+  comm_reverse = 6;  // force, torque of ghost atoms
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  for (int i = 0; i < atom->nmax; ++i) set_arrays(i);
+
+  const std::array<double, 3> lo{box_.lo[0], box_.lo[1], box_.lo[2]};
+  const std::array<double, 3> hi{box_.hi[0], box_.hi[1], box_.hi[2]};
+  walls_ = lbdem::lattice_wall_planes(geometry_.faces, lo, hi, geometry_.dimension);
+  lubrication_.geometry =
+      geometry_.dimension == 3 ? lbm::LubricationGeometry::Sphere : lbm::LubricationGeometry::Cylinder;
+  lubrication_.cutoff = options_.lub_cutoff * geometry_.dx;
+  lubrication_.min_gap = options_.lub_min_gap * geometry_.dx;
+  lubrication_.length = geometry_.dx;  // a 2D disk is one cell deep
+  mu_ = units_->rho_f() * units_->nu();
+}
+
+void FixLbMbb::set_arrays(int i)
+{
+  for (int c = 0; c < hydro_columns; ++c) hydro_[i][c] = 0.0;
+  for (int c = 0; c < 6; ++c) ghost_motion_[i][c] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   checks
+------------------------------------------------------------------------- */
+
+void FixLbMbb::check_particles() const
+{
+  double rmax = 0.0, rmin = 1e300;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) {
+      rmax = std::max(rmax, atom->radius[i]);
+      rmin = std::min(rmin, atom->radius[i]);
+    }
+  double global[2] = {rmax, -rmin};
+  MPI_Allreduce(MPI_IN_PLACE, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  rmax = global[0];
+  rmin = -global[1];
+  if (rmax <= 0.0) return;  // no particles: a pure fluid
+  for (const lbdem::WallPlane &w : walls_) {
+    const double gap = box_.hi[w.axis] - box_.lo[w.axis];
+    if (2.0 * rmax >= gap)
+      fail(format("a particle of diameter %g m does not fit between the walls %g m apart along %c",
+                  2.0 * rmax, gap, "xyz"[w.axis]));
+  }
+  if (rmin < 1.5 * geometry_.dx)
+    warning(format("the smallest particle radius is %g m = %.3g cells: fewer than 1.5 cells per radius "
+                   "resolve neither its shape nor its drag",
+                   rmin, rmin / geometry_.dx));
+}
+
+// A particle near a periodic face is seen through its ghost image: the ghost
+// must exist wherever the particle covers a cell or ends a link, that is
+// within radius + 1.5 dx of the face.
+void FixLbMbb::check_ghost_cutoff() const
+{
+  double rmax = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) rmax = std::max(rmax, atom->radius[i]);
+  MPI_Allreduce(MPI_IN_PLACE, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (rmax <= 0.0) return;
+  const double needed = rmax + 1.5 * geometry_.dx;
+  for (int a = 0; a < geometry_.dimension; ++a) {
+    if (geometry_.faces[2 * a].kind != lbm::FaceBoundary::Periodic) continue;
+    if (comm->cutghost[a] < needed)
+      fail(format("the ghost-atom cut-off along %c is %g m, but periodic images of particles are "
+                  "needed within radius + 1.5 dx = %g m: raise it with 'communicate single vel yes "
+                  "cutoff %g'",
+                  "xyz"[a], comm->cutghost[a], needed, needed));
+  }
+}
+
+/* ----------------------------------------------------------------------
+   LBM step
+------------------------------------------------------------------------- */
+
+void FixLbMbb::map_particles_to_lattice()
+{
+  comm->forward_comm_fix(this);  // ghost_motion_ <- owners' v, omega
+  const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const double dx = geometry_.dx, dt = units_->dt();
+  particles_.clear();
+  particle_atom_.clear();
+  for (int i = 0; i < nall; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    lbm::Particle p;
+    p.tag = atom->tag[i];
+    p.radius = atom->radius[i] / dx;
+    const double *vi = i < nlocal ? v[i] : ghost_motion_[i];
+    const double *wi = i < nlocal ? omega[i] : ghost_motion_[i] + 3;
+    for (int a = 0; a < 3; ++a) {
+      const bool in_plane = a < geometry_.dimension;
+      p.x[a] = in_plane ? (x[i][a] - geometry_.origin[a]) / dx : 0.0;
+      p.v[a] = in_plane ? vi[a] * dt / dx : 0.0;
+      p.omega[a] = wi[a] * dt;
+    }
+    if (geometry_.dimension == 2) p.omega[0] = p.omega[1] = 0.0;
+    particles_.push_back(p);
+    particle_atom_.push_back(i);
+  }
+  coupling_->map(particles_);
+}
+
+void FixLbMbb::collect_link_forces()
+{
+  const std::vector<lbm::HydroLoad> &loads = coupling_->collect();
+  const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
+  // The newest load of the previous LBM step (zero before the first) stays
+  // in the held columns as the partner of the average.
+  if (options_.force_average)
+    for (int i = 0; i < nlocal; ++i)
+      for (int c = 0; c < 6; ++c) hydro_[i][c] = hydro_[i][6 + c];
+  for (int i = 0; i < nall; ++i)
+    for (int c = 6; c < 12; ++c) hydro_[i][c] = 0.0;
+  for (std::size_t k = 0; k < loads.size(); ++k) {
+    double *h = hydro_[particle_atom_[k]];
+    for (int a = 0; a < 3; ++a) {
+      h[6 + a] += units_->force_to_si(loads[k].force[a]);
+      h[9 + a] += units_->torque_to_si(loads[k].torque[a]);
+    }
+  }
+  comm->reverse_comm_fix(this);
+}
+
+void FixLbMbb::hand_forces_to_dem()
+{
+  const bool average = options_.force_average;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    double *h = hydro_[i];
+    for (int c = 0; c < 6; ++c) h[c] = average ? 0.5 * (h[c] + h[6 + c]) : h[6 + c];
+    if (geometry_.dimension == 2) h[2] = h[3] = h[4] = 0.0;  // in-plane force, torque about z
+  }
+}
+
+double FixLbMbb::held_force_total(int axis) const
+{
+  double sum = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) sum += hydro_[i][axis];
+  MPI_Allreduce(MPI_IN_PLACE, &sum, 1, MPI_DOUBLE, MPI_SUM, world);
+  return sum;
+}
+
+/* ----------------------------------------------------------------------
+   DEM step
+------------------------------------------------------------------------- */
+
+void FixLbMbb::post_force(int)
+{
+  double **f = atom->f, **torque = atom->torque;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    for (int a = 0; a < 3; ++a) {
+      f[i][a] += hydro_[i][a];
+      torque[i][a] += hydro_[i][3 + a];
+    }
+  }
+  if (options_.lubrication && !walls_.empty()) add_lubrication();
+  if (balanced_gravity_ != std::array<double, 3>{0.0, 0.0, 0.0}) {
+    // buoyancy: the deck's fix gravity applies m g, the fluid pushes back
+    for (int i = 0; i < atom->nlocal; ++i) {
+      if (!(atom->mask[i] & groupbit)) continue;
+      const double displaced = options_.rho * fluid_volume_of(i);
+      for (int a = 0; a < 3; ++a) f[i][a] -= displaced * balanced_gravity_[a];
+    }
+  }
+}
+
+double FixLbMbb::fluid_volume_of(int i) const
+{
+  const double r = atom->radius[i];
+  return geometry_.dimension == 3 ? 4.0 / 3.0 * M_PI * r * r * r : M_PI * r * r * geometry_.dx;
+}
+
+// Along periodic axes nothing holds the fluid's weight, so gravity there is
+// balanced: the fluid carries the opposite of the particles' net weight
+// (m - rho_f V) g, spread over its cells, and the box's total momentum stays
+// zero: the zero-volume-flux frame of a periodic suspension (Ladd 1994).
+void FixLbMbb::balance_gravity()
+{
+  if (balanced_gravity_ == std::array<double, 3>{0.0, 0.0, 0.0}) return;
+  double net_mass = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) net_mass += atom->rmass[i] - options_.rho * fluid_volume_of(i);
+  MPI_Allreduce(MPI_IN_PLACE, &net_mass, 1, MPI_DOUBLE, MPI_SUM, world);
+  const double fluid_volume = double(lattice_->fluid_cells()) * std::pow(geometry_.dx, 3);
+  std::array<double, 3> force = lattice_force_;
+  for (int a = 0; a < 3; ++a)
+    force[a] -= units_->force_density_to_lattice(net_mass * balanced_gravity_[a] / fluid_volume);
+  lattice_->set_body_force(force);
+}
+
+void FixLbMbb::add_lubrication()
+{
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const std::array<double, 3> F =
+        lbdem::wall_lubrication_force(walls_, lubrication_, mu_, x[i], v[i], atom->radius[i]);
+    for (int a = 0; a < 3; ++a) f[i][a] += F[a];
+  }
+}

@@ -1,0 +1,29 @@
+#include "wall_lubrication.h"
+
+namespace lbdem {
+
+std::vector<WallPlane> lattice_wall_planes(const lbm::Faces& faces, const std::array<double, 3>& box_lo,
+                                           const std::array<double, 3>& box_hi, int dimension) {
+  std::vector<WallPlane> walls;
+  for (int a = 0; a < dimension; ++a) {
+    if (faces[2 * a].kind != lbm::FaceBoundary::Periodic) walls.push_back({a, box_lo[a], +1.0});
+    if (faces[2 * a + 1].kind != lbm::FaceBoundary::Periodic) walls.push_back({a, box_hi[a], -1.0});
+  }
+  return walls;
+}
+
+std::array<double, 3> wall_lubrication_force(const std::vector<WallPlane>& walls,
+                                             const lbm::LubricationLaw& law, double mu,
+                                             const double x[3], const double v[3], double radius) {
+  std::array<double, 3> f{0.0, 0.0, 0.0};
+  for (const WallPlane& w : walls) {
+    const double gap = (x[w.axis] - w.offset) * w.normal - radius;
+    const double k = lbm::lubrication_coefficient(law, mu, radius, gap);  // a* = r for a wall
+    if (k == 0.0) continue;
+    // v . n with n = normal e_axis; the force opposes the normal motion.
+    f[w.axis] -= k * v[w.axis];
+  }
+  return f;
+}
+
+}  // namespace lbdem

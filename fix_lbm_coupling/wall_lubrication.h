@@ -1,0 +1,38 @@
+// Particle-wall lubrication (Liu & Wu Eq. 21-22) for the lattice's walls.
+//
+// The walls are the box faces that fix lb/mbb turned into half-way
+// bounce-back walls. For a particle of radius r at distance d from a wall
+// (normal n pointing into the fluid) the gap is h = d - r; below the cut-off
+// the unresolved part of the squeeze-flow force is added,
+//   F = -K(h) (v . n) n,
+// with K from lbm::lubrication_coefficient (sphere law in 3D, cylinder law
+// for a 2D disk of one cell's depth). Only the normal component of the
+// relative velocity enters: the squeeze force is normal to the surfaces, and
+// the tangential lubrication terms grow only like log(1/h).
+// Pure C++ (SI units throughout), so it is tested without LIGGGHTS.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "lbm/lattice.h"
+#include "lbm/lubrication.h"
+
+namespace lbdem {
+
+struct WallPlane {
+  int axis;       // 0, 1, 2
+  double offset;  // wall position along the axis [m]
+  double normal;  // +1: the fluid is above the wall (lower face), -1: below
+};
+
+// Wall planes of the lattice: each non-periodic face of the box.
+std::vector<WallPlane> lattice_wall_planes(const lbm::Faces& faces, const std::array<double, 3>& box_lo,
+                                           const std::array<double, 3>& box_hi, int dimension);
+
+// Sum of the lubrication forces of all walls on one particle [N].
+std::array<double, 3> wall_lubrication_force(const std::vector<WallPlane>& walls,
+                                             const lbm::LubricationLaw& law, double mu,
+                                             const double x[3], const double v[3], double radius);
+
+}  // namespace lbdem
