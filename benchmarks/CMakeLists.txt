@@ -4,7 +4,6 @@
 add_library(bench_support STATIC
   cli.cpp
   table.cpp
-  timing.h
   stream_bandwidth.cpp
   lbm_names.cpp
   lattice_cases.cpp
@@ -28,8 +27,10 @@ target_link_libraries(bench_mlups PRIVATE bench_support lbm_solver)
 add_executable(bench_kernel_variants kernel_variants.cpp kernel_variant_ivdep.cpp)
 # Stand-ins for "#pragma GCC unroll 32" in lbm::shifted_moments and
 # always_inline on collide() (see kernel_variant_ivdep.cpp).
-set_source_files_properties(kernel_variant_ivdep.cpp PROPERTIES COMPILE_OPTIONS
-  "--param=max-completely-peel-times=32;--param=max-completely-peeled-insns=2000;--param=max-inline-insns-single=2000;--param=max-inline-insns-auto=2000;--param=inline-unit-growth=400;--param=large-function-growth=1000")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(kernel_variant_ivdep.cpp PROPERTIES COMPILE_OPTIONS
+    "--param=max-completely-peel-times=32;--param=max-completely-peeled-insns=2000;--param=max-inline-insns-single=2000;--param=max-inline-insns-auto=2000;--param=inline-unit-growth=400;--param=large-function-growth=1000")
+endif()
 target_link_libraries(bench_kernel_variants PRIVATE bench_support lbm_solver)
 target_include_directories(bench_kernel_variants PRIVATE ${PROJECT_SOURCE_DIR}/lbm_solver/src)
 target_compile_options(bench_kernel_variants PRIVATE -O3)

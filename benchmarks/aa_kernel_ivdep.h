@@ -69,8 +69,14 @@ void aa_stream_collide_ivdep(R* __restrict pops, std::int64_t stride, const std:
                                        intervals[k].length, p);
 }
 
+#if defined(__x86_64__) || defined(__i386__)
+#define BENCH_PREFER_512_BIT_VECTORS [[gnu::target("prefer-vector-width=512")]]
+#else
+#define BENCH_PREFER_512_BIT_VECTORS
+#endif
+
 template <class L, class R, class Coll, bool Odd>
-[[gnu::target("prefer-vector-width=512")]] void aa_stream_collide_ivdep_zmm(
+BENCH_PREFER_512_BIT_VECTORS void aa_stream_collide_ivdep_zmm(
     R* __restrict pops, std::int64_t stride, const std::int64_t* offset,
     const std::vector<Interval>& intervals, const lbm::CollisionParams<R>& params, int threads) {
   const std::int64_t n = std::int64_t(intervals.size());

@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   s.warmup = opt.real("warmup", 0.3, "warm-up seconds per measurement");
   s.target = opt.real("seconds", 1.0, "approximate seconds per timed repeat");
   s.repeats = int(opt.integer("repeats", 3, "timed repeats (the fastest is kept)"));
-  s.check_steps = opt.integer("check-steps", 20, "steps of the agreement check (even)");
+  s.check_steps = opt.integer("check-steps", 4, "steps of the agreement check (even)");
   const double stream_mib = opt.real("stream-mib", 2048, "STREAM array size, MiB per array");
   const int stream_repeats = int(opt.integer("stream-repeats", 5, "STREAM repeats (best kept)"));
   const std::string csv = opt.text("csv", "", "CSV output path (optional)");

@@ -3,10 +3,12 @@
 
 usage: /usr/bin/python3 plot_error_vs_time.py error_vs_time.csv error_vs_time.png
 
-One panel per flow; one line per (collision, precision) through the
-resolutions, each point labelled with its resolution. Poiseuille runs that
-stopped without meeting the steady-state tolerance (single precision:
-"frozen" or "stagnated") are drawn with open markers.
+One panel per flow, and one more for the shear wave's decay-rate error
+|nu_measured / nu - 1| (the profile error can cancel by chance between the
+decay-rate error and the initial layer); one line per (collision, precision)
+through the resolutions, each point labelled with its resolution.
+Poiseuille runs that stopped without meeting the steady-state tolerance
+(single precision: "frozen" or "stagnated") are drawn with open markers.
 """
 import csv
 import sys
@@ -23,18 +25,21 @@ STYLE = {
     ("TRT", "double"): ("tab:red", "o", "-"),
     ("TRT", "single"): ("tab:red", "s", "--"),
 }
-TITLE = {
-    "poiseuille": "Planar Poiseuille (steady state), error = max|u - u_exact| / U_max",
-    "shear_wave": "Decaying shear wave (one decay time), error = max|u - u_exact| / amplitude",
-}
+# Panels: (flow, CSV column, title).
+PANELS = [
+    ("poiseuille", "error", "Planar Poiseuille (steady state): max|u - u_exact| / U_max"),
+    ("shear_wave", "error", "Decaying shear wave (one decay time): max|u - u_exact| / amplitude"),
+    ("shear_wave", "decay_rate_error", "Decaying shear wave: |nu_measured / nu - 1|"),
+]
 TINY_SECONDS = 1e-4  # runs faster than the clock resolves are drawn here
 
 
 def main(csv_path, png_path):
     rows = list(csv.DictReader(open(csv_path)))
-    flows = sorted({r["case"] for r in rows}, key=lambda f: list(TITLE).index(f) if f in TITLE else 9)
-    fig, axes = plt.subplots(1, len(flows), figsize=(6.5 * len(flows), 5.2), squeeze=False)
-    for ax, flow in zip(axes[0], flows):
+    present = {r["case"] for r in rows}
+    panels = [p for p in PANELS if p[0] in present]
+    fig, axes = plt.subplots(1, len(panels), figsize=(6.2 * len(panels), 5.2), squeeze=False)
+    for ax, (flow, column, title) in zip(axes[0], panels):
         lines = defaultdict(list)
         for r in rows:
             if r["case"] == flow:
@@ -43,7 +48,7 @@ def main(csv_path, png_path):
             pts.sort(key=lambda r: int(r["resolution"]))
             color, marker, dash = STYLE.get(key, ("k", "^", ":"))
             t = [max(float(r["wall_seconds"]), TINY_SECONDS) for r in pts]
-            e = [float(r["error"]) for r in pts]
+            e = [abs(float(r[column])) for r in pts]
             ax.plot(t, e, dash, color=color, label=f"{key[0]} {key[1]}")
             for ti, ei, r in zip(t, e, pts):
                 open_marker = r["status"] not in ("converged", "done")
@@ -54,7 +59,7 @@ def main(csv_path, png_path):
         ax.set_yscale("log")
         ax.set_xlabel("wall time [s]")
         ax.set_ylabel("error")
-        ax.set_title(TITLE.get(flow, flow), fontsize=9)
+        ax.set_title(title, fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8, title="open marker: stopped before tolerance", title_fontsize=7)
     fig.tight_layout()

@@ -70,10 +70,11 @@ add_library(fix_lbm_coupling STATIC
   fix_lb_mbb.cpp
   fix_lb_mbb_particles.cpp
   fix_lb_mbb_atoms.cpp
+  fix_lb_mbb_output.cpp
   lbdem_styles.cpp
   liggghts_private_access.cpp
 )
-target_link_libraries(fix_lbm_coupling PUBLIC lbdem_coupling_core lbm_solver LIGGGHTS::liggghts)
+target_link_libraries(fix_lbm_coupling PUBLIC lbdem_coupling_core lbm_solver lbm_io LIGGGHTS::liggghts)
 set_target_properties(fix_lbm_coupling PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(lbdem lbdem_main.cpp)

@@ -17,6 +17,7 @@
 #include "atom.h"
 #include "input_error.h"
 #include "text_format.h"
+#include "lbm/field_writer.h"
 #include "lbm/lattice.h"
 #include "update.h"
 
@@ -49,6 +50,7 @@ FixLbMbb::FixLbMbb(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   nevery = options_.subcycle;
 
   setup_particle_coupling();
+  setup_field_output();
 
   vector_flag = 1;
   size_vector = 10;
@@ -296,6 +298,8 @@ void FixLbMbb::setup(int vflag)
   run_first_lbm_step_ = lattice_->time();
   run_meter_.reset();
   interval_meter_.reset();
+  coupling_meter_.reset();
+  run_started_ = std::chrono::steady_clock::now();
   if (options_.thermo > 0) print_progress_header();
 }
 
@@ -308,11 +312,16 @@ void FixLbMbb::end_of_step()
 void FixLbMbb::advance_fluid_one_step()
 {
   // Without particles the coupling maps an empty list: no links, no passes.
+  coupling_meter_.start();
   map_particles_to_lattice();
   balance_gravity();
+  coupling_meter_.stop(0);
   step_lattice();
+  coupling_meter_.start();
   collect_link_forces();
   hand_forces_to_dem();
+  coupling_meter_.stop(0);
+  write_fields();
 }
 
 bigint FixLbMbb::coupled_particle_count() const
@@ -353,6 +362,13 @@ void FixLbMbb::post_run()
   message(format("run done: %ld LBM steps (%ld in total, fluid time %.6g s), fluid kernel %.4g s, %.4g MLUPS",
                  steps, lattice_->time(), units_->time_to_si(double(lattice_->time())),
                  run_meter_.seconds(), run_meter_.mlups()));
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started_).count();
+  const double fluid = run_meter_.seconds(), coupling = coupling_meter_.seconds();
+  const double share = wall > 0.0 ? 100.0 / wall : 0.0;
+  message(format("time split: %.4g s in all; fluid %.1f %%, particle coupling %.1f %%, DEM and the rest "
+                 "%.1f %%",
+                 wall, fluid * share, coupling * share, (wall - fluid - coupling) * share));
 }
 
 double FixLbMbb::compute_vector(int n)
@@ -382,16 +398,19 @@ double FixLbMbb::compute_vector(int n)
 
 void FixLbMbb::print_progress_header()
 {
-  message(format("%10s %12s %14s %14s %10s %10s", "LBM step", "DEM step", "time [s]", "max|u| [lat]",
-                 "Mach", "MLUPS"));
+  message(format("%10s %12s %14s %14s %10s %10s %9s %7s", "LBM step", "DEM step", "time [s]",
+                 "max|u| [lat]", "Mach", "MLUPS", "<|y_r|>", "P_f"));
 }
 
 void FixLbMbb::print_progress()
 {
   const double u = lbdem::max_lattice_speed(*lattice_);
-  message(format("%10ld %12" PRId64 " %14.6g %14.6g %10.4g %10.4g", lattice_->time(),
+  double yr = 0.0, pf = 0.0;
+  const bool channel = channel_positions(yr, pf);
+  message(format("%10ld %12" PRId64 " %14.6g %14.6g %10.4g %10.4g %9s %7s", lattice_->time(),
                  int64_t(update->ntimestep), units_->time_to_si(double(lattice_->time())), u,
-                 lbdem::lattice_mach(u), interval_meter_.mlups()));
+                 lbdem::lattice_mach(u), interval_meter_.mlups(),
+                 channel ? format("%.4f", yr).c_str() : "-", channel ? format("%.3f", pf).c_str() : "-"));
   interval_meter_.reset();
 }
 
@@ -418,6 +437,10 @@ void FixLbMbb::warning(const std::string &text) const
 
 void FixLbMbb::fail(const std::string &text) const
 {
-  error->all(FLERR, ("Fix lb/mbb: " + text).c_str());
+  // LIGGGHTS may print the message again on its way out, after this frame:
+  // keep the text alive for the rest of the process.
+  static std::string message_text;
+  message_text = "Fix lb/mbb: " + text;
+  error->all(FLERR, message_text.c_str());
   throw std::logic_error("unreachable: error->all() returned");  // error->all() does not return
 }

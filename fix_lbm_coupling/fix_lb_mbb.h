@@ -25,6 +25,7 @@ FixStyle(lb/mbb,FixLbMbb)
 #ifndef LBDEM_FIX_LB_MBB_H
 #define LBDEM_FIX_LB_MBB_H
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,6 +43,7 @@ FixStyle(lb/mbb,FixLbMbb)
 
 namespace lbm {
 class Lattice;
+class FieldWriter;
 }
 
 namespace LAMMPS_NS {
@@ -120,6 +122,9 @@ class FixLbMbb : public Fix {
   std::optional<lbdem::ChannelAxes> channel_;
   double expected_u_max_lattice_ = 0.0;
   std::unique_ptr<lbm::Lattice> lattice_;
+  std::unique_ptr<lbm::FieldWriter> field_writer_;
+  void setup_field_output();
+  void write_fields();
 
   // Particles.
   std::unique_ptr<lbm::ParticleCoupling> coupling_;
@@ -143,6 +148,11 @@ class FixLbMbb : public Fix {
 
   lbdem::ThroughputMeter interval_meter_;  // since the last progress line
   lbdem::ThroughputMeter run_meter_;       // since the start of the run
+  lbdem::ThroughputMeter coupling_meter_;  // particle mapping, forces, hand-over
+  std::chrono::steady_clock::time_point run_started_{};
+  // Mean |y_r| = |2 y - D| / D of the particles and P_f, the fraction with
+  // |y_r| >= 1/2 (Eq. 24), when the walls form one channel; false otherwise.
+  bool channel_positions(double &mean_abs_yr, double &p_f) const;
   long run_first_lbm_step_ = 0;
 };
 

@@ -21,6 +21,7 @@
 #include "group.h"
 #include "memory.h"
 #include "text_format.h"
+#include "update.h"
 
 using namespace LAMMPS_NS;
 using lbdem::format;
@@ -171,6 +172,26 @@ void FixLbMbb::hand_forces_to_dem()
   }
 }
 
+bool FixLbMbb::channel_positions(double &mean_abs_yr, double &p_f) const
+{
+  if (walls_.size() != 2 || walls_[0].axis != walls_[1].axis) return false;
+  const int a = walls_[0].axis;
+  const double lo = box_.lo[a], height = box_.hi[a] - box_.lo[a];
+  double sums[3] = {0.0, 0.0, 0.0};  // count, sum |y_r|, count |y_r| >= 1/2
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double yr = std::fabs(2.0 * (atom->x[i][a] - lo) - height) / height;
+    sums[0] += 1.0;
+    sums[1] += yr;
+    sums[2] += yr >= 0.5 ? 1.0 : 0.0;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, world);
+  if (sums[0] == 0.0) return false;
+  mean_abs_yr = sums[1] / sums[0];
+  p_f = sums[2] / sums[0];
+  return true;
+}
+
 double FixLbMbb::held_force_total(int axis) const
 {
   double sum = 0.0;
@@ -195,6 +216,17 @@ void FixLbMbb::post_force(int)
     }
   }
   if (options_.lubrication && !walls_.empty()) add_lubrication();
+  if (options_.drive != lbdem::LbMbbOptions::Drive::None) {
+    // The body force stands for a driving pressure gradient, -grad p = G,
+    // which pushes on the particles' volume as well: F = G V. The lattice's
+    // own pressure field has no mean gradient (periodic), so the momentum
+    // exchange cannot deliver this part.
+    for (int i = 0; i < atom->nlocal; ++i) {
+      if (!(atom->mask[i] & groupbit)) continue;
+      const double volume = fluid_volume_of(i);
+      for (int a = 0; a < geometry_.dimension; ++a) f[i][a] += options_.force[a] * volume;
+    }
+  }
   if (balanced_gravity_ != std::array<double, 3>{0.0, 0.0, 0.0}) {
     // buoyancy: the deck's fix gravity applies m g, the fluid pushes back
     for (int i = 0; i < atom->nlocal; ++i) {
@@ -235,7 +267,8 @@ void FixLbMbb::add_lubrication()
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
     const std::array<double, 3> F =
-        lbdem::wall_lubrication_force(walls_, lubrication_, mu_, x[i], v[i], atom->radius[i]);
+        lbdem::wall_lubrication_force(walls_, lubrication_, mu_, x[i], v[i], atom->radius[i],
+                                      atom->rmass[i], update->dt);
     for (int a = 0; a < 3; ++a) f[i][a] += F[a];
   }
 }

@@ -14,7 +14,8 @@ namespace {
 
 const char* const known_keywords =
     "dx, rho, nu, tau, dt, gradP, force, lattice, collision, magic, subcycle, mach_limit, thermo, "
-    "refill, exchange, force_average, lubrication, lub_cutoff, lub_min_gap, threads, gravity, wall_velocity";
+    "refill, exchange, force_average, lubrication, lub_cutoff, lub_min_gap, threads, gravity, wall_velocity, "
+    "fields, fields_dir, fields_units";
 
 [[noreturn]] void fail(const std::string& message) { throw InputError(message); }
 
@@ -76,7 +77,8 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
              key != "subcycle" && key != "mach_limit" && key != "thermo" && key != "refill" &&
              key != "exchange" && key != "force_average" && key != "lubrication" &&
              key != "lub_cutoff" && key != "lub_min_gap" && key != "threads" &&
-             key != "wall_velocity")
+             key != "wall_velocity" && key != "fields" && key != "fields_dir" &&
+             key != "fields_units")
       fail("unknown keyword " + quoted(key) + " (keywords: " + known_keywords + ")");
     if (!seen.insert(key).second && key != "wall_velocity")
       fail("keyword " + quoted(key) + " is given twice");
@@ -154,6 +156,17 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
         fail("wall_velocity " + v + " has a component normal to the wall (" + number_text(u[face / 2]) +
              " m/s): walls may only slide");
       o.wall_velocity[std::size_t(face)] = u;
+    } else if (key == "fields") {
+      const long n = parse_integer(key, v);
+      if (n < 0) fail("fields = " + v + " must be >= 0 (LBM steps between field outputs; 0 = none)");
+      o.fields_every = n;
+    } else if (key == "fields_dir") {
+      if (v.empty()) fail("fields_dir needs a folder name");
+      o.fields_dir = v;
+    } else if (key == "fields_units") {
+      if (v != "si" && v != "lattice" && v != "both")
+        fail("fields_units " + quoted(v) + " is not known (si, lattice or both)");
+      o.fields_units = v;
     } else if (key == "gravity") {
       for (int a = 0; a < 3; ++a) o.gravity[a] = parse_number(key, words[i + 1 + a]);
     } else if (key == "threads") {

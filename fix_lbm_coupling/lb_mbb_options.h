@@ -18,11 +18,11 @@
 //   thermo N      progress line every N LBM steps, 0 = none    default: 1000
 //   refill eq|eq_neq  how uncovered cells are refilled           default: eq
 //   exchange standard|galilean  momentum exchange on links      default: standard
-//   force_average yes|no  average the force over two LBM steps default: no
+//   force_average yes|no  average the force over two LBM steps default: yes
 //   lubrication yes|no  particle-wall lubrication (Eq. 21-22)  default: yes
 //   lub_cutoff H  lubrication cut-off gap h_c [dx]             default: 1
 //   lub_min_gap H smallest gap the lubrication law sees [dx]   default: 0.01
-//   threads N     OpenMP threads of the fluid, 0 = OMP default default: 0
+//   threads N     OpenMP threads of the fluid, 0 = OMP default default: 1
 //   gravity gx gy gz  the gravity the deck applies to the particles
 //                 (fix gravity) [m/s^2], so the fluid can match it: along
 //                 periodic axes each particle gets its buoyancy -rho_f V g
@@ -32,6 +32,9 @@
 //   wall_velocity F vx vy vz  the wall on box face F (xlo, xhi, ylo, yhi,
 //                 zlo, zhi) moves tangentially at (vx, vy, vz) [m/s]
 //                 (Couette, simple shear); repeat for more faces default: at rest
+//   fields N      write the fluid fields (HDF5 + XDMF) every N LBM steps default: 0 (none)
+//   fields_dir D  folder of the field files                   default: fields
+//   fields_units si|lattice|both                              default: si
 #pragma once
 
 #include <array>
@@ -62,13 +65,16 @@ struct LbMbbOptions {
   long thermo = 1000;
   lbm::RefillMethod refill = lbm::RefillMethod::Equilibrium;
   lbm::MomentumExchange exchange = lbm::MomentumExchange::Standard;
-  bool force_average = false;
+  bool force_average = true;  // removes the step-to-step force noise that destabilises neutrally buoyant particles
   bool lubrication = true;
   double lub_cutoff = 1.0;   // [dx]
   double lub_min_gap = 0.01; // [dx]
-  int threads = 0;
+  int threads = 1;  // the fix runs one rank per core; threads are opt-in
   std::array<double, 3> gravity{0.0, 0.0, 0.0};  // [m/s^2]
   std::array<std::optional<std::array<double, 3>>, 6> wall_velocity;  // [m/s], per face
+  long fields_every = 0;
+  std::string fields_dir = "fields";
+  std::string fields_units = "si";
 };
 
 // Parses the words after "lb/mbb". Throws InputError.

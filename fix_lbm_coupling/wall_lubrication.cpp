@@ -1,5 +1,7 @@
 #include "wall_lubrication.h"
 
+#include <algorithm>
+
 namespace lbdem {
 
 std::vector<WallPlane> lattice_wall_planes(const lbm::Faces& faces, const std::array<double, 3>& box_lo,
@@ -14,12 +16,14 @@ std::vector<WallPlane> lattice_wall_planes(const lbm::Faces& faces, const std::a
 
 std::array<double, 3> wall_lubrication_force(const std::vector<WallPlane>& walls,
                                              const lbm::LubricationLaw& law, double mu,
-                                             const double x[3], const double v[3], double radius) {
+                                             const double x[3], const double v[3], double radius,
+                                             double mass, double dt) {
   std::array<double, 3> f{0.0, 0.0, 0.0};
   for (const WallPlane& w : walls) {
     const double gap = (x[w.axis] - w.offset) * w.normal - radius;
-    const double k = lbm::lubrication_coefficient(law, mu, radius, gap);  // a* = r for a wall
+    double k = lbm::lubrication_coefficient(law, mu, radius, gap);  // a* = r for a wall
     if (k == 0.0) continue;
+    if (mass > 0.0 && dt > 0.0) k = std::min(k, mass / dt);
     // v . n with n = normal e_axis; the force opposes the normal motion.
     f[w.axis] -= k * v[w.axis];
   }

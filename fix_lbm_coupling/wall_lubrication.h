@@ -9,6 +9,12 @@
 // for a 2D disk of one cell's depth). Only the normal component of the
 // relative velocity enters: the squeeze force is normal to the surfaces, and
 // the tangential lubrication terms grow only like log(1/h).
+// The force is a stiff damper (K grows like 1/h): integrated explicitly it is
+// stable only for dt < 2 m / K, which one DEM step of Table I's set-up
+// violates a few hundredths of a cell from a wall. K is therefore capped at
+// m / dt, the damping that stops the normal approach within one step
+// instead of reversing it (an unconditionally stable limit of the implicit
+// update v' = v / (1 + K dt / m)).
 // Pure C++ (SI units throughout), so it is tested without LIGGGHTS.
 #pragma once
 
@@ -30,9 +36,11 @@ struct WallPlane {
 std::vector<WallPlane> lattice_wall_planes(const lbm::Faces& faces, const std::array<double, 3>& box_lo,
                                            const std::array<double, 3>& box_hi, int dimension);
 
-// Sum of the lubrication forces of all walls on one particle [N].
+// Sum of the lubrication forces of all walls on one particle [N]; mass [kg]
+// and dt [s] set the stability cap (mass = 0: no cap).
 std::array<double, 3> wall_lubrication_force(const std::vector<WallPlane>& walls,
                                              const lbm::LubricationLaw& law, double mu,
-                                             const double x[3], const double v[3], double radius);
+                                             const double x[3], const double v[3], double radius,
+                                             double mass = 0.0, double dt = 0.0);
 
 }  // namespace lbdem

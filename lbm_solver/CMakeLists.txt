@@ -9,6 +9,11 @@ add_library(lbm_solver
 target_include_directories(lbm_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(lbm_solver PRIVATE -O3)
+if(LBDEM_NATIVE)
+  # -march=native on AVX-512 machines prefers 256-bit vectors; the kernel is
+  # memory-bound and measurably faster with 512-bit ones (benchmarks/).
+  target_compile_options(lbm_solver PRIVATE -mprefer-vector-width=512)
+endif()
 if(LBDEM_OPENMP)
   find_package(OpenMP REQUIRED)
   target_link_libraries(lbm_solver PUBLIC OpenMP::OpenMP_CXX)
@@ -17,3 +22,4 @@ else()
   target_compile_options(lbm_solver PRIVATE -fopenmp-simd)
 endif()
 set_target_properties(lbm_solver PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_subdirectory(io)

@@ -9,6 +9,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   libeigen3-dev libhdf5-openmpi-dev
   python3 python3-numpy python3-matplotlib python3-scipy python3-h5py
+  python3-paraview  # VTK's XDMF readers, for the io_xdmf_reader test
 )
 
 missing=()

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Builds everything and runs the main job; results go to results/main/.
+# Builds everything and runs the main job: a dense-suspension channel of the
+# reference paper (500 x 100 cells, phi = 10 %, d = 12 cells, Re_0 = 40, BGK,
+# Table I parameters), 30000 LBM steps (4.5 million DEM steps). Writes
+# results/main/migration.png (particles over the velocity field, <|y_r|>(t),
+# P_f(t)), results/main/summary.txt and the raw run files.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 out=results/main
-mkdir -p "$out"
-build/examples/poiseuille_channel --out "$out"
-/usr/bin/python3 examples/poiseuille/plot_profile.py "$out/poiseuille_profile.csv" "$out/poiseuille_profile.png"
-echo "main job: summary in $out/summary.txt, picture in $out/poiseuille_profile.png"
-cat "$out/summary.txt"
+rm -rf "$out"
+bash examples/dense_channel/run_case.sh "$out" 0.1 12 40 "${LBDEM_MAIN_STEPS:-30000}" 1
+echo "main job: picture $out/migration.png, summary $out/summary.txt"

@@ -59,5 +59,15 @@ int main() {
       check_near(n + " upper wall, receding: F_y / analytic", F[1] / analytic(h), 1.0, 1e-12);
     }
   }
+  {  // the stability cap: K <= m / dt, so the approach stops within a step
+    lbm::LubricationLaw law;
+    law.cutoff = dx;
+    law.min_gap = 0.01 * dx;
+    const double m = 1e-10, dt = 1e-6;  // m / dt = 1e-4 < K = 6.7e-4
+    const double x[3] = {5 * dx, r + 0.01 * dx, 0};
+    const double vel[3] = {0.0, -v, 0.0};
+    const auto F = lbdem::wall_lubrication_force(walls, law, mu, x, vel, r, m, dt);
+    check_near("capped damping: F dt / (m v) (stops, does not reverse)", F[1] * dt / (m * v), 1.0, 1e-12);
+  }
   return summary();
 }

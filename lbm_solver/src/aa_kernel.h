@@ -32,42 +32,53 @@ struct Interval {
   std::int32_t length;
 };
 
+// One interval of consecutive fluid cells. The cells are independent (see
+// above), which "#pragma GCC ivdep" tells the vectoriser. ("#pragma omp
+// simd" does not work here: GCC 12 turns g[] into a per-lane array and gives
+// up on the scatter, leaving the loop scalar.) The direction loops and the
+// collision must be fully unrolled and inlined for g[] to live in
+// registers: collide() is always_inline and every direction loop carries
+// "#pragma GCC unroll".
+template <class L, class R, class Coll, bool Odd>
+[[gnu::always_inline]] inline void aa_interval(R* __restrict pops, std::int64_t stride,
+                                               const std::int64_t* offset, std::int64_t start,
+                                               int length, const CollisionParams<R>& p) {
+  constexpr int Q = L::Q;
+  const R* rd[Q];
+  R* wr[Q];
+#pragma GCC unroll 32
+  for (int i = 0; i < Q; ++i) {
+    if constexpr (Odd) {
+      rd[i] = pops + opposite(i) * stride + start - offset[i];
+      wr[i] = pops + i * stride + start + offset[i];
+    } else {
+      rd[i] = pops + i * stride + start;
+      wr[i] = pops + opposite(i) * stride + start;
+    }
+  }
+#pragma GCC ivdep
+  for (int x = 0; x < length; ++x) {
+    R g[Q];
+#pragma GCC unroll 32
+    for (int i = 0; i < Q; ++i) g[i] = rd[i][x];
+    Coll::collide(g, p);
+#pragma GCC unroll 32
+    for (int i = 0; i < Q; ++i) wr[i][x] = g[i];
+  }
+}
+
 template <class L, class R, class Coll, bool Odd>
 void aa_stream_collide(R* __restrict pops, std::int64_t stride, const std::int64_t* offset,
                        const std::vector<Interval>& intervals, const CollisionParams<R>& params,
                        int threads) {
-  constexpr int Q = L::Q;
   const std::int64_t n_intervals = std::int64_t(intervals.size());
   (void)threads;
   // Threads only pay off above a few tens of thousands of cells.
   const bool big = n_intervals > 0 && n_intervals * intervals[0].length > 16384;
+  const CollisionParams<R> p = params;
 #pragma omp parallel for schedule(static) num_threads(threads) if (big)
-  for (std::int64_t k = 0; k < n_intervals; ++k) {
-    const std::int64_t start = intervals[k].start;
-    const int length = intervals[k].length;
-    const R* rd[Q];
-    R* wr[Q];
-#pragma GCC unroll 32
-    for (int i = 0; i < Q; ++i) {
-      if constexpr (Odd) {
-        rd[i] = pops + opposite(i) * stride + start - offset[i];
-        wr[i] = pops + i * stride + start + offset[i];
-      } else {
-        rd[i] = pops + i * stride + start;
-        wr[i] = pops + opposite(i) * stride + start;
-      }
-    }
-    const CollisionParams<R> p = params;
-#pragma omp simd
-    for (int x = 0; x < length; ++x) {
-      R g[Q];
-#pragma GCC unroll 32
-      for (int i = 0; i < Q; ++i) g[i] = rd[i][x];
-      Coll::collide(g, p);
-#pragma GCC unroll 32
-      for (int i = 0; i < Q; ++i) wr[i][x] = g[i];
-    }
-  }
+  for (std::int64_t k = 0; k < n_intervals; ++k)
+    aa_interval<L, R, Coll, Odd>(pops, stride, offset, intervals[k].start, intervals[k].length, p);
 }
 
 }  // namespace lbm::detail

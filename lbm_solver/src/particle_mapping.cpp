@@ -99,6 +99,49 @@ void ParticleCoupling::cover_cells(const std::vector<Particle>& particles) {
           covered_.push_back(c);
         }
   }
+  cover_trapped_cells(particles);
+}
+
+// A fluid cell whose every neighbour is solid (between a particle and a
+// wall, or between touching particles) exchanges nothing with the rest of
+// the fluid; its moving-boundary terms then change its mass step after step
+// until it blows up. Such cells are covered by the nearest particle.
+void ParticleCoupling::cover_trapped_cells(const std::vector<Particle>& particles) {
+  const int Q = lattice_.q();
+  const CellFlag* flags = lattice_.flag_data();
+  auto solid = [&](int x, int y, int z) {
+    if (!grid_.interior(x, y, z)) {
+      const std::int64_t g = grid_.index(x, y, z);
+      return owner_[std::size_t(g)] >= 0 || flags[g] == CellFlag::Wall || flags[g] == CellFlag::MovingWall;
+    }
+    const std::int64_t n = grid_.index(x, y, z);
+    return owner_[std::size_t(n)] >= 0 || flags[n] == CellFlag::Wall || flags[n] == CellFlag::MovingWall;
+  };
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const Particle& p = particles[k];
+    CellBox b = bounding_box(p, false);
+    for (int a = 0; a < dim_; ++a) {
+      const int n = a == 0 ? grid_.nx : a == 1 ? grid_.ny : grid_.nz;
+      b.lo[a] = std::max(b.lo[a] - 1, 0);
+      b.hi[a] = std::min(b.hi[a] + 1, n - 1);
+    }
+    for (int z = b.lo[2]; z <= b.hi[2]; ++z)
+      for (int y = b.lo[1]; y <= b.hi[1]; ++y)
+        for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
+          const std::int64_t c = grid_.index(x, y, z);
+          if (owner_[std::size_t(c)] >= 0 || flags[c] == CellFlag::Wall || flags[c] == CellFlag::MovingWall)
+            continue;
+          bool trapped = true;
+          for (int i = 1; i < Q && trapped; ++i) {
+            const std::array<int, 3>& ci = lattice_.velocity(i);
+            trapped = solid(x + ci[0], y + ci[1], z + ci[2]);
+          }
+          if (!trapped) continue;
+          owner_[std::size_t(c)] = std::int32_t(k);
+          covered_.push_back(c);
+          ++stats_.trapped_cells;
+        }
+  }
 }
 
 void ParticleCoupling::apply_transitions(const std::vector<Particle>& particles) {

@@ -30,12 +30,13 @@ struct CollisionParams {
 template <class L, class R, bool Forced>
 struct BGK {
   static constexpr const char* name = "BGK";
-  static inline void collide(R g[], const CollisionParams<R>& p) {
+  [[gnu::always_inline]] static inline void collide(R g[], const CollisionParams<R>& p) {
     R drho, j[3];
     shifted_moments<L, R>(g, drho, j);
     const R rho = R(1) + drho;
     const R inv_rho = R(1) / rho;
     R u[3];
+#pragma GCC unroll 3
     for (int a = 0; a < 3; ++a) u[a] = (j[a] + (Forced ? R(0.5) * p.force[a] : R(0))) * inv_rho;
     const R uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
     const R omega = p.omega_plus;
@@ -59,12 +60,13 @@ struct BGK {
 template <class L, class R, bool Forced>
 struct TRT {
   static constexpr const char* name = "TRT";
-  static inline void collide(R g[], const CollisionParams<R>& p) {
+  [[gnu::always_inline]] static inline void collide(R g[], const CollisionParams<R>& p) {
     R drho, j[3];
     shifted_moments<L, R>(g, drho, j);
     const R rho = R(1) + drho;
     const R inv_rho = R(1) / rho;
     R u[3];
+#pragma GCC unroll 3
     for (int a = 0; a < 3; ++a) u[a] = (j[a] + (Forced ? R(0.5) * p.force[a] : R(0))) * inv_rho;
     const R uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
     const R wp = p.omega_plus, wm = p.omega_minus;

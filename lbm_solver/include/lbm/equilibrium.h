@@ -31,6 +31,7 @@ template <class L, class R>
 inline void shifted_moments(const R g[], R& drho, R j[3]) {
   drho = R(0);
   j[0] = j[1] = j[2] = R(0);
+#pragma GCC unroll 32
   for (int i = 0; i < L::Q; ++i) {
     drho += g[i];
     j[0] += R(L::c[i][0]) * g[i];

@@ -68,6 +68,7 @@ struct CouplingStats {
   long covered_cells = 0;    // solid cells this step
   long newly_covered = 0;
   long newly_uncovered = 0;
+  long trapped_cells = 0;    // fluid cells with no fluid neighbour, covered too
 };
 
 class ParticleCoupling {
@@ -95,6 +96,7 @@ class ParticleCoupling {
   std::array<double, 3> cell_centre(int x, int y, int z) const;
 
   void cover_cells(const std::vector<Particle>& particles);
+  void cover_trapped_cells(const std::vector<Particle>& particles);
   void apply_transitions(const std::vector<Particle>& particles);
   void refill(std::int64_t cell, int k);  // k = -1: the particle is gone
   void build_links(const std::vector<Particle>& particles);

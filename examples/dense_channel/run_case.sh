@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# One dense-channel case: packing, lbdem run, analysis.
+#   run_case.sh OUT_DIR PHI D_CELLS RE0 LBM_STEPS [SEED]
+# Needs a build in build/ (scripts/build.sh).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+out=$1 phi=$2 d=$3 re0=$4 steps=$5 seed=${6:-1} collision=${LBDEM_COLLISION:-bgk}
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+dx=4e-5 lambda=150
+# 2D: LIGGGHTS reads a density per area, rho_p * dx for the one-cell-deep disk.
+"$top/build/fix_lbm_coupling/lbdem_pack" --length 500 --height 100 --diameter "$d" --phi "$phi" \
+  --dx $dx --density $(awk "BEGIN{print 1000*$dx}") --seed "$seed" --out "$out/particles.data"
+dump_every=$(( steps / 50 > 0 ? steps / 50 : 1 ))
+start=$(date +%s.%N)
+(cd "$out" && "$top/build/fix_lbm_coupling/lbdem" -in "$here/in.dense_channel" -log log.lammps -screen screen.txt \
+  -var data particles.data -var Re0 "$re0" -var lbm_steps "$steps" -var dump_every "$dump_every" \
+  -var lambda $lambda -var collision "$collision") || { tail -20 "$out/screen.txt"; exit 1; }
+end=$(date +%s.%N)
+grep "fix lb/mbb:" "$out/screen.txt" | tail -3
+# U_max of the particle-free channel: G D^2 / (8 mu) with G = Re0 * 12 mu nu / D^3.
+umax=$(awk "BEGIN{print 1.5*$re0*1e-6/0.004}")
+/usr/bin/python3 "$here/analyse.py" "$out" --D 0.004 --umax "$umax" --lambda $lambda --dtlbm 3.2e-4 \
+  --wall-seconds "$(awk "BEGIN{print $end-$start}")" \
+  --title "phi = $phi, d = $d cells (D/d = $(awk "BEGIN{printf \"%.1f\", 100/$d}")), Re_0 = $re0"
