@@ -24,13 +24,7 @@ target_link_libraries(bench_mlups PRIVATE bench_support lbm_solver)
 # Prototype kernels measured against the library kernel. This program reads
 # the library's internal headers (lbm_solver/src) on purpose: it times the
 # library's own kernel and halo code beside candidate changes to them.
-add_executable(bench_kernel_variants kernel_variants.cpp kernel_variant_ivdep.cpp)
-# Stand-ins for "#pragma GCC unroll 32" in lbm::shifted_moments and
-# always_inline on collide() (see kernel_variant_ivdep.cpp).
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(kernel_variant_ivdep.cpp PROPERTIES COMPILE_OPTIONS
-    "--param=max-completely-peel-times=32;--param=max-completely-peeled-insns=2000;--param=max-inline-insns-single=2000;--param=max-inline-insns-auto=2000;--param=inline-unit-growth=400;--param=large-function-growth=1000")
-endif()
+add_executable(bench_kernel_variants kernel_variants.cpp)
 target_link_libraries(bench_kernel_variants PRIVATE bench_support lbm_solver)
 target_include_directories(bench_kernel_variants PRIVATE ${PROJECT_SOURCE_DIR}/lbm_solver/src)
 target_compile_options(bench_kernel_variants PRIVATE -O3)

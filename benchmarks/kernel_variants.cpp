@@ -1,14 +1,14 @@
 // bench_kernel_variants: the library's AA kernel against prototype variants
-// (aa_kernel_ivdep.h, kernel_variant_ivdep.cpp) on the same periodic
-// lattice, with the STREAM bandwidth of the same run. It exists to measure
-// suggested changes to the library's kernel before they are made; it reads
-// the library's internal headers and is not an example of the public API.
+// (aa_kernel_zmm.h) on the same periodic lattice, with the STREAM bandwidth
+// of the same run. It exists to measure suggested changes to the library's
+// kernel before they are made; it reads the library's internal headers and
+// is not an example of the public API.
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "aa_kernel.h"
-#include "kernel_variant.h"
+#include "aa_kernel_zmm.h"
 #include "bandwidth_ratio.h"
 #include "cli.h"
 #include "lattice_cases.h"
@@ -28,13 +28,14 @@ bench::AaKernelPair<R> kernels_of(const std::string& variant) {
   if (variant == "library")
     return {&lbm::detail::aa_stream_collide<L, R, Coll, false>,
             &lbm::detail::aa_stream_collide<L, R, Coll, true>};
-  throw std::invalid_argument("unknown variant '" + variant + "' (library, ivdep, ivdep-zmm)");
+  if (variant == "zmm")
+    return {&bench::aa_stream_collide_zmm<L, R, Coll, false>,
+            &bench::aa_stream_collide_zmm<L, R, Coll, true>};
+  throw std::invalid_argument("unknown variant '" + variant + "' (library, zmm)");
 }
 
 template <class L, class R>
 bench::AaKernelPair<R> kernels_of(const std::string& variant, lbm::Collision c) {
-  if (variant == "ivdep" || variant == "ivdep-zmm")
-    return bench::ivdep_kernels<L, R>(c, variant == "ivdep-zmm");
   if (c == lbm::Collision::TRT) return kernels_of<L, R, lbm::TRT<L, R, true>>(variant);
   return kernels_of<L, R, lbm::BGK<L, R, true>>(variant);
 }
@@ -87,7 +88,8 @@ int main(int argc, char** argv) {
   const auto cases = opt.words("cases", "D2Q9:4000x4000,D3Q19:256", "lattices STENCIL:NXxNY[xNZ], periodic");
   const auto precisions = opt.words("precisions", "double,single", "storage precisions");
   const auto collisions = opt.words("collisions", "bgk", "collision operators (bgk, trt)");
-  const auto variants = opt.words("variants", "library,ivdep,ivdep-zmm", "kernels to time");
+  const auto variants = opt.words("variants", "library,zmm",
+                                  "kernels to time: library, zmm (the same asking for 512-bit vectors)");
   const auto thread_list = opt.integers("threads", "1,2", "OpenMP thread counts");
   Settings s;
   s.tau = opt.real("tau", 0.8, "relaxation time");

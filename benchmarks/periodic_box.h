@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "aa_kernel.h"
-#include "kernel_variant.h"
 #include "lbm/collision.h"
 #include "lbm/equilibrium.h"
 #include "lbm/lattice.h"
@@ -19,6 +18,18 @@
 #include "periodic_halo.h"
 
 namespace bench {
+
+// An AA kernel with the signature of lbm::detail::aa_stream_collide, and the
+// pair a step pair runs (even step, odd step).
+template <class R>
+using AaKernel = void (*)(R*, std::int64_t, const std::int64_t*,
+                          const std::vector<lbm::detail::Interval>&,
+                          const lbm::CollisionParams<R>&, int);
+
+template <class R>
+struct AaKernelPair {
+  AaKernel<R> even, odd;
+};
 
 template <class L, class R>
 class PeriodicBox {

@@ -45,9 +45,10 @@ FixLbMbb::FixLbMbb(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   box_ = describe_box();
   build_lattice();
 
-  // One LBM step every `subcycle` DEM steps: Modify calls end_of_step() on
-  // the steps that are multiples of nevery.
-  nevery = options_.subcycle;
+  // One LBM step every `subcycle` DEM steps. end_of_step() is called every
+  // DEM step and counts itself: `subcycle auto` fixes lambda only in init(),
+  // after Modify has read nevery.
+  nevery = 1;
 
   setup_particle_coupling();
   setup_field_output();
@@ -263,6 +264,7 @@ void FixLbMbb::report_expected_channel_flow()
 void FixLbMbb::init()
 {
   check_box_unchanged();
+  resolve_contact_time();
   check_timestep();
   check_particles();
 }
@@ -305,6 +307,7 @@ void FixLbMbb::setup(int vflag)
 
 void FixLbMbb::end_of_step()
 {
+  if (update->ntimestep % options_.subcycle != 0) return;
   advance_fluid_one_step();
   if (options_.thermo > 0 && lattice_->time() % options_.thermo == 0) print_progress();
 }

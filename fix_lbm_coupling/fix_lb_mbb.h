@@ -92,6 +92,8 @@ class FixLbMbb : public Fix {
   void check_box_unchanged() const;
   void check_timestep() const;
   void check_particles() const;
+  void resolve_contact_time();  // reports t_c / dt_DEM; subcycle auto picks lambda
+  void set_subcycle(int lambda);
   void check_ghost_cutoff() const;
 
   // One LBM step (DESIGN.md, "One LBM step"): the particle pieces live in

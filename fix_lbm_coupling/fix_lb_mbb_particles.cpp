@@ -20,6 +20,11 @@
 #include "fix_lb_mbb.h"
 #include "group.h"
 #include "memory.h"
+#include "fix_property_global.h"
+#include "force.h"
+#include "hertz_contact.h"
+#include "modify.h"
+#include "pair.h"
 #include "text_format.h"
 #include "update.h"
 
@@ -106,6 +111,60 @@ void FixLbMbb::check_ghost_cutoff() const
                   "cutoff %g'",
                   "xyz"[a], comm->cutghost[a], needed, needed));
   }
+}
+
+// The shortest Hertz contact of the group (Table I's material and lambda =
+// 150 resolve it in only a handful of DEM steps: the fix says so), and with
+// `subcycle auto` the sub-cycle that gives it contact_steps DEM steps.
+void FixLbMbb::resolve_contact_time()
+{
+  auto *E = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
+      "youngsModulus", "property/global", "peratomtype", atom->ntypes, 0, "lb/mbb", false));
+  auto *poisson = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
+      "poissonsRatio", "property/global", "peratomtype", atom->ntypes, 0, "lb/mbb", false));
+  double velocity = options_.contact_velocity.value_or(units_->velocity_to_si(expected_u_max_lattice_));
+  double t_c = 1e300;
+  if (E && poisson && velocity > 0.0)
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (atom->mask[i] & groupbit) {
+        const int type = atom->type[i] - 1;
+        t_c = std::min(t_c, lbdem::hertz_contact_time(atom->rmass[i], atom->radius[i], E->compute_vector(type),
+                                                      poisson->compute_vector(type), velocity));
+      }
+  MPI_Allreduce(MPI_IN_PLACE, &t_c, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (t_c >= 1e300) {
+    if (options_.subcycle_auto)
+      fail("subcycle auto needs particles in the group, the material (fix property/global "
+           "youngsModulus and poissonsRatio) and an impact velocity (contact_velocity, or a "
+           "planar channel whose U_max gives it)");
+    return;
+  }
+  if (options_.subcycle_auto) {
+    const int lambda = std::max(1, int(std::ceil(options_.contact_steps * units_->dt() / t_c)));
+    if (lambda != options_.subcycle || update->dt != units_->dt() / lambda) set_subcycle(lambda);
+  }
+  const double steps = t_c / update->dt;
+  message(format("Hertz contact time t_c = %.4g s at impact velocity %.4g m/s: %.3g DEM steps of %.4g s "
+                 "(subcycle %d%s)",
+                 t_c, velocity, steps, update->dt, options_.subcycle,
+                 options_.subcycle_auto ? ", auto" : ""));
+  if (steps < 10.0)
+    warning(format("a Hertz contact spans only %.3g DEM steps (fewer than 10): contacts are coarsely "
+                   "resolved; raise subcycle or use 'subcycle auto'",
+                   steps));
+}
+
+// Sets lambda and the deck's timestep to dt_LBM / lambda, as fix dt/reset
+// does: elapsed time kept, integrators and pair style told.
+void FixLbMbb::set_subcycle(int lambda)
+{
+  options_.subcycle = lambda;
+  update->atime += (update->ntimestep - update->atimestep) * update->dt;
+  update->atimestep = update->ntimestep;
+  update->dt = units_->dt() / lambda;
+  for (int i = 0; i < modify->nfix; ++i) modify->fix[i]->reset_dt();
+  if (force->pair) force->pair->reset_dt();
+  message(format("subcycle auto: %d DEM steps per LBM step, timestep set to %.10g s", lambda, update->dt));
 }
 
 /* ----------------------------------------------------------------------

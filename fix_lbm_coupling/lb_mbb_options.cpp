@@ -15,7 +15,7 @@ namespace {
 const char* const known_keywords =
     "dx, rho, nu, tau, dt, gradP, force, lattice, collision, magic, subcycle, mach_limit, thermo, "
     "refill, exchange, force_average, lubrication, lub_cutoff, lub_min_gap, threads, gravity, wall_velocity, "
-    "fields, fields_dir, fields_units";
+    "fields, fields_dir, fields_units, contact_steps, contact_velocity";
 
 [[noreturn]] void fail(const std::string& message) { throw InputError(message); }
 
@@ -78,7 +78,7 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
              key != "exchange" && key != "force_average" && key != "lubrication" &&
              key != "lub_cutoff" && key != "lub_min_gap" && key != "threads" &&
              key != "wall_velocity" && key != "fields" && key != "fields_dir" &&
-             key != "fields_units")
+             key != "fields_units" && key != "contact_steps" && key != "contact_velocity")
       fail("unknown keyword " + quoted(key) + " (keywords: " + known_keywords + ")");
     if (!seen.insert(key).second && key != "wall_velocity")
       fail("keyword " + quoted(key) + " is given twice");
@@ -117,6 +117,8 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
     } else if (key == "magic") {
       o.magic = positive(key, v, "(TRT magic parameter Lambda)");
       magic_given = true;
+    } else if (key == "subcycle" && v == "auto") {
+      o.subcycle_auto = true;
     } else if (key == "subcycle") {
       const long n = parse_integer(key, v);
       if (n < 1 || n > 1000000) fail("subcycle = " + v + " must be an integer >= 1 (DEM steps per LBM step)");
@@ -156,6 +158,12 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
         fail("wall_velocity " + v + " has a component normal to the wall (" + number_text(u[face / 2]) +
              " m/s): walls may only slide");
       o.wall_velocity[std::size_t(face)] = u;
+    } else if (key == "contact_steps") {
+      const long n = parse_integer(key, v);
+      if (n < 1 || n > 100000) fail("contact_steps = " + v + " must be an integer >= 1 (DEM steps per Hertz contact)");
+      o.contact_steps = int(n);
+    } else if (key == "contact_velocity") {
+      o.contact_velocity = positive(key, v, "[m/s] (impact velocity of the Hertz contact time)");
     } else if (key == "fields") {
       const long n = parse_integer(key, v);
       if (n < 0) fail("fields = " + v + " must be >= 0 (LBM steps between field outputs; 0 = none)");

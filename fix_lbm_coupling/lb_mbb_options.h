@@ -13,7 +13,13 @@
 //   lattice D2Q9|D3Q19                                         default: from `dimension`
 //   collision bgk|trt                                          default: bgk (as Liu & Wu)
 //   magic L       TRT magic parameter Lambda (> 0)             default: 3/16 (trt only)
-//   subcycle N    DEM steps per LBM step, lambda (>= 1)        default: 1
+//   subcycle N|auto  DEM steps per LBM step, lambda (>= 1), or auto:
+//                 lambda such that a Hertz contact (time t_c of the deck's
+//                 material at contact_velocity) spans contact_steps DEM
+//                 steps; the fix then sets the timestep   default: 1
+//   contact_steps N  DEM steps per contact for subcycle auto   default: 10
+//   contact_velocity V  impact velocity of t_c [m/s]          default: U_max of
+//                 the particle-free channel (required otherwise)
 //   mach_limit M  largest lattice Mach number |u|/c_s (> 0)    default: 0.5
 //   thermo N      progress line every N LBM steps, 0 = none    default: 1000
 //   refill eq|eq_neq  how uncovered cells are refilled           default: eq
@@ -61,6 +67,9 @@ struct LbMbbOptions {
   lbm::Collision collision = lbm::Collision::BGK;
   double magic = 3.0 / 16.0;
   int subcycle = 1;
+  bool subcycle_auto = false;
+  int contact_steps = 10;
+  std::optional<double> contact_velocity;  // [m/s]
   double mach_limit = 0.5;
   long thermo = 1000;
   lbm::RefillMethod refill = lbm::RefillMethod::Equilibrium;

@@ -126,3 +126,12 @@ lbdem_deck_test(lbdem_momentum_drift_galilean ${lbdem_decks}/in.momentum_conserv
   success PATTERNS "relative drift" VARS exchange galilean)
 lbdem_deck_test(lbdem_momentum_drift_force_average ${lbdem_decks}/in.momentum_conservation
   success PATTERNS "relative drift" VARS average yes)
+
+# subcycle auto from the Hertz contact time; the coarse Table I sub-cycle is reported.
+lbdem_deck_test(lbdem_subcycle_auto ${lbdem_decks}/in.subcycle_auto success PATTERNS
+  "subcycle auto: 342 DEM steps per LBM step"
+  "Hertz contact time t_c = 9.358e-06 s at impact velocity 0.015 m/s: 10 DEM steps")
+lbdem_deck_test(lbdem_subcycle_coarse_warning ${lbdem_decks}/in.subcycle_auto success PATTERNS
+  "4.39 DEM steps of 2.133e-06 s \\(subcycle 150\\)"
+  "WARNING: Fix lb/mbb: a Hertz contact spans only 4.39 DEM steps"
+  VARS lambda_mode 150)
