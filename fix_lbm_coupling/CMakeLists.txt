@@ -55,6 +55,7 @@ add_library(lbdem_coupling_core STATIC
   lb_mbb_options.cpp
   fluid_progress.cpp
   wall_lubrication.cpp
+  adaptive_subcycle.cpp
 )
 target_include_directories(lbdem_coupling_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lbdem_coupling_core PUBLIC lbm_solver)

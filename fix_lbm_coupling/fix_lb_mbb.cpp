@@ -302,13 +302,18 @@ void FixLbMbb::setup(int vflag)
   interval_meter_.reset();
   coupling_meter_.reset();
   run_started_ = std::chrono::steady_clock::now();
+  cycle_steps_ = options_.subcycle;  // init() left the timestep at dt_LBM / lambda
+  cycle_done_ = 0;
+  cycles_single_ = cycles_subcycled_ = 0;
   if (options_.thermo > 0) print_progress_header();
 }
 
 void FixLbMbb::end_of_step()
 {
-  if (update->ntimestep % options_.subcycle != 0) return;
+  if (++cycle_done_ < cycle_steps_) return;
+  cycle_done_ = 0;
   advance_fluid_one_step();
+  if (options_.adaptive) choose_next_cycle();
   if (options_.thermo > 0 && lattice_->time() % options_.thermo == 0) print_progress();
 }
 
@@ -369,6 +374,9 @@ void FixLbMbb::post_run()
       std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started_).count();
   const double fluid = run_meter_.seconds(), coupling = coupling_meter_.seconds();
   const double share = wall > 0.0 ? 100.0 / wall : 0.0;
+  if (options_.adaptive)
+    message(format("adaptive sub-cycle: %ld LBM steps ran one DEM step of dt_LBM, %ld ran %d DEM steps",
+                   cycles_single_, cycles_subcycled_, options_.subcycle));
   message(format("time split: %.4g s in all; fluid %.1f %%, particle coupling %.1f %%, DEM and the rest "
                  "%.1f %%",
                  wall, fluid * share, coupling * share, (wall - fluid - coupling) * share));

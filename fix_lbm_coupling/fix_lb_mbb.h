@@ -94,6 +94,11 @@ class FixLbMbb : public Fix {
   void check_particles() const;
   void resolve_contact_time();  // reports t_c / dt_DEM; subcycle auto picks lambda
   void set_subcycle(int lambda);
+  void set_timestep(double dt);   // as fix dt/reset: elapsed time kept, integrators told
+  void choose_next_cycle();       // adaptive: one DEM step or lambda for the next LBM step
+  int cycle_steps_ = 1;           // DEM steps in the current LBM step
+  int cycle_done_ = 0;
+  long cycles_single_ = 0, cycles_subcycled_ = 0;
   void check_ghost_cutoff() const;
 
   // One LBM step (DESIGN.md, "One LBM step"): the particle pieces live in

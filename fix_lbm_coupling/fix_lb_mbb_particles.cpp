@@ -22,6 +22,7 @@
 #include "memory.h"
 #include "fix_property_global.h"
 #include "force.h"
+#include "adaptive_subcycle.h"
 #include "hertz_contact.h"
 #include "modify.h"
 #include "pair.h"
@@ -133,6 +134,8 @@ void FixLbMbb::resolve_contact_time()
       }
   MPI_Allreduce(MPI_IN_PLACE, &t_c, 1, MPI_DOUBLE, MPI_MIN, world);
   if (t_c >= 1e300) {
+    if (options_.adaptive && update->dt != units_->dt() / options_.subcycle)
+      set_timestep(units_->dt() / options_.subcycle);
     if (options_.subcycle_auto)
       fail("subcycle auto needs particles in the group, the material (fix property/global "
            "youngsModulus and poissonsRatio) and an impact velocity (contact_velocity, or a "
@@ -142,6 +145,8 @@ void FixLbMbb::resolve_contact_time()
   if (options_.subcycle_auto) {
     const int lambda = std::max(1, int(std::ceil(options_.contact_steps * units_->dt() / t_c)));
     if (lambda != options_.subcycle || update->dt != units_->dt() / lambda) set_subcycle(lambda);
+  } else if (options_.adaptive && update->dt != units_->dt() / options_.subcycle) {
+    set_timestep(units_->dt() / options_.subcycle);  // a run that ended in a single-step cycle
   }
   const double steps = t_c / update->dt;
   message(format("Hertz contact time t_c = %.4g s at impact velocity %.4g m/s: %.3g DEM steps of %.4g s "
@@ -159,12 +164,38 @@ void FixLbMbb::resolve_contact_time()
 void FixLbMbb::set_subcycle(int lambda)
 {
   options_.subcycle = lambda;
+  set_timestep(units_->dt() / lambda);
+  message(format("subcycle auto: %d DEM steps per LBM step, timestep set to %.10g s", lambda, update->dt));
+}
+
+void FixLbMbb::set_timestep(double dt)
+{
   update->atime += (update->ntimestep - update->atimestep) * update->dt;
   update->atimestep = update->ntimestep;
-  update->dt = units_->dt() / lambda;
+  update->dt = dt;
   for (int i = 0; i < modify->nfix; ++i) modify->fix[i]->reset_dt();
   if (force->pair) force->pair->reset_dt();
-  message(format("subcycle auto: %d DEM steps per LBM step, timestep set to %.10g s", lambda, update->dt));
+}
+
+// Adaptive sub-cycle (adaptive_subcycle.h): positions and velocities of the
+// owned and ghost atoms after this LBM step decide the next one.
+void FixLbMbb::choose_next_cycle()
+{
+  std::vector<lbdem::MovingDisk> disks;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double *v = i < nlocal ? atom->v[i] : ghost_motion_[i];
+    disks.push_back({{atom->x[i][0], atom->x[i][1], atom->x[i][2]}, {v[0], v[1], v[2]}, atom->radius[i]});
+  }
+  // Twice the current speeds over one LBM step: a margin for accelerations.
+  const double wall_margin = options_.lubrication ? lubrication_.cutoff : 0.0;
+  int risky = lbdem::contact_possible(disks, walls_, units_->dt(), 2.0, wall_margin, geometry_.dimension) ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &risky, 1, MPI_INT, MPI_MAX, world);
+  const int steps = risky ? options_.subcycle : 1;
+  if (steps != cycle_steps_) set_timestep(units_->dt() / steps);
+  cycle_steps_ = steps;
+  (risky ? cycles_subcycled_ : cycles_single_)++;
 }
 
 /* ----------------------------------------------------------------------

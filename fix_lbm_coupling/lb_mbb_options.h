@@ -18,6 +18,9 @@
 //                 material at contact_velocity) spans contact_steps DEM
 //                 steps; the fix then sets the timestep   default: 1
 //   contact_steps N  DEM steps per contact for subcycle auto   default: 10
+//   adaptive yes|no  an LBM step's DEM part is one step of dt_LBM when no
+//                 pair or wall gap can close within it, lambda steps
+//                 otherwise                                   default: no
 //   contact_velocity V  impact velocity of t_c [m/s]          default: U_max of
 //                 the particle-free channel (required otherwise)
 //   mach_limit M  largest lattice Mach number |u|/c_s (> 0)    default: 0.5
@@ -69,6 +72,7 @@ struct LbMbbOptions {
   int subcycle = 1;
   bool subcycle_auto = false;
   int contact_steps = 10;
+  bool adaptive = false;
   std::optional<double> contact_velocity;  // [m/s]
   double mach_limit = 0.5;
   long thermo = 1000;

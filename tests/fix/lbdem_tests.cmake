@@ -135,3 +135,9 @@ lbdem_deck_test(lbdem_subcycle_coarse_warning ${lbdem_decks}/in.subcycle_auto su
   "4.39 DEM steps of 2.133e-06 s \\(subcycle 150\\)"
   "WARNING: Fix lb/mbb: a Hertz contact spans only 4.39 DEM steps"
   VARS lambda_mode 150)
+
+# Adaptive sub-cycle: a single disk far from walls runs its LBM steps as one
+# DEM step each; the migration deck must still complete.
+lbdem_deck_test(lbdem_adaptive_subcycle ${PROJECT_SOURCE_DIR}/examples/single_particle_migration/in.migration
+  success PATTERNS "adaptive sub-cycle: [1-9][0-9]* LBM steps ran one DEM step" "final y/D = 0\\.[0-9]"
+  VARS d 12 y0 40 lambda 150 adaptive yes chunk 500 lbm_steps 2000 every 500)
