@@ -1,6 +1,7 @@
 #include "cli.h"
 
 #include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <sstream>
 
@@ -13,6 +14,15 @@ std::vector<std::string> split(const std::string& list, char sep) {
   while (std::getline(in, item, sep))
     if (!item.empty()) out.push_back(item);
   return out;
+}
+
+int run_guarded(int (*body)(int, char**), int argc, char** argv) {
+  try {
+    return body(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << (argc > 0 ? argv[0] : "benchmark") << ": " << e.what() << "\n";
+    return 2;
+  }
 }
 
 std::string join(const std::vector<std::string>& words, const std::string& sep) {

@@ -45,6 +45,10 @@ class Options {
   bool help_ = false;
 };
 
+// Runs a program's body and turns an exception (a bad option value, a
+// failed allocation) into a message and exit code 2.
+int run_guarded(int (*body)(int, char**), int argc, char** argv);
+
 std::vector<std::string> split(const std::string& list, char sep = ',');
 std::string join(const std::vector<std::string>& words, const std::string& sep = ", ");
 

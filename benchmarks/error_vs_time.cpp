@@ -163,7 +163,8 @@ Result run_shear_wave(int N, const Setting& s, const Params& p) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+int benchmark_main(int argc, char** argv) {
   bench::Options opt(argc, argv,
                      "Run time against error: planar Poiseuille flow to steady state and a\n"
                      "decaying shear wave, BGK/TRT x double/single, several resolutions of one\n"
@@ -221,3 +222,7 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return bench::run_guarded(benchmark_main, argc, argv); }

@@ -31,7 +31,7 @@ bench::AaKernelPair<R> kernels_of(const std::string& variant) {
   if (variant == "zmm")
     return {&bench::aa_stream_collide_zmm<L, R, Coll, false>,
             &bench::aa_stream_collide_zmm<L, R, Coll, true>};
-  throw std::invalid_argument("unknown variant '" + variant + "' (library, zmm)");
+  throw std::invalid_argument("unknown variant '" + variant + "' (library, zmm, bgk-pairwise)");
 }
 
 template <class L, class R>
@@ -84,7 +84,8 @@ void run_case(const bench::LatticeCase& c, const std::string& precision, lbm::Co
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+int benchmark_main(int argc, char** argv) {
   bench::Options opt(argc, argv,
                      "The library's AA kernel against prototype variants on a periodic lattice,\n"
                      "in MLUPS and as a fraction of the STREAM bandwidth of the same run.\n"
@@ -92,7 +93,7 @@ int main(int argc, char** argv) {
                      "--check-steps steps (rounding differences only are expected).");
   const auto cases = opt.words("cases", "D2Q9:4000x4000,D3Q19:256", "lattices STENCIL:NXxNY[xNZ], periodic");
   const auto precisions = opt.words("precisions", "double,single", "storage precisions");
-  const auto collisions = opt.words("collisions", "bgk", "collision operators (bgk, trt)");
+  const auto collisions = opt.words("collisions", "bgk,trt", "collision operators (bgk, trt)");
   const auto variants = opt.words("variants", "library,zmm,bgk-pairwise",
                                   "kernels to time: library; zmm (the same asking for 512-bit "
                                   "vectors); bgk-pairwise (BGK through the TRT code, BGK only)");
@@ -141,3 +142,7 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return bench::run_guarded(benchmark_main, argc, argv); }

@@ -18,7 +18,8 @@
 #include "table.h"
 #include "timing.h"
 
-int main(int argc, char** argv) {
+namespace {
+int benchmark_main(int argc, char** argv) {
   bench::Options opt(argc, argv,
                      "Million fluid-cell updates per second (MLUPS) of the lattice library,\n"
                      "beside the STREAM bandwidth of the same run and the ratio\n"
@@ -94,3 +95,7 @@ int main(int argc, char** argv) {
                "and may exceed 1).\n";
   return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return bench::run_guarded(benchmark_main, argc, argv); }

@@ -84,7 +84,8 @@ Limit stability_limit(double tau, lbm::Collision collision, const Params& p, dou
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+int benchmark_main(int argc, char** argv) {
   bench::Options opt(argc, argv,
                      "Largest stable lattice velocity U against tau for BGK and TRT on a doubly\n"
                      "periodic shear flow (D2Q9), by bisection on U; stable = the watchdog does not\n"
@@ -147,3 +148,7 @@ int main(int argc, char** argv) {
     }
   return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return bench::run_guarded(benchmark_main, argc, argv); }
