@@ -267,6 +267,7 @@ void FixLbMbb::init()
   resolve_contact_time();
   check_timestep();
   check_particles();
+  if (options_.lub_pairs) request_pair_list();
 }
 
 void FixLbMbb::check_box_unchanged() const

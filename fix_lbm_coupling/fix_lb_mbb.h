@@ -59,6 +59,7 @@ class FixLbMbb : public Fix {
   void end_of_step() override;
   void post_run() override;
   void post_force(int) override;
+  void init_list(int, class NeighList *) override;
 
   // Per-atom storage of the held loads (see fix_lb_mbb_atoms.cpp).
   void grow_arrays(int) override;
@@ -111,6 +112,9 @@ class FixLbMbb : public Fix {
   void hand_forces_to_dem();        // 5: force and torque held over the sub-cycle
   double held_force_total(int axis) const;
   void add_lubrication();           // every DEM step: Eq. 21-22 at the walls
+  void add_pair_lubrication();      // lub_pairs: the same between particles
+  void request_pair_list();
+  class NeighList *pair_list_ = nullptr;
   void balance_gravity();           // fluid force opposing the particles' net weight
   double fluid_volume_of(int i) const;  // volume of fluid atom i displaces [m^3]
 

@@ -23,6 +23,10 @@
 #include "fix_property_global.h"
 #include "force.h"
 #include "adaptive_subcycle.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "pair_lubrication.h"
 #include "hertz_contact.h"
 #include "modify.h"
 #include "pair.h"
@@ -306,6 +310,7 @@ void FixLbMbb::post_force(int)
     }
   }
   if (options_.lubrication && !walls_.empty()) add_lubrication();
+  if (options_.lub_pairs && pair_list_) add_pair_lubrication();
   if (options_.drive != lbdem::LbMbbOptions::Drive::None) {
     // The body force stands for a driving pressure gradient, -grad p = G,
     // which pushes on the particles' volume as well: F = G V. The lattice's
@@ -323,6 +328,48 @@ void FixLbMbb::post_force(int)
       if (!(atom->mask[i] & groupbit)) continue;
       const double displaced = options_.rho * fluid_volume_of(i);
       for (int a = 0; a < 3; ++a) f[i][a] -= displaced * balanced_gravity_[a];
+    }
+  }
+}
+
+// A granular half list of the particle pairs within r_i + r_j + skin; the
+// skin must reach the lubrication cut-off.
+void FixLbMbb::request_pair_list()
+{
+  if (neighbor->skin < lubrication_.cutoff)
+    fail(format("lub_pairs needs the neighbour skin (%g m) to reach the lubrication cut-off lub_cutoff "
+                "dx = %g m: use 'neighbor %g bin'",
+                neighbor->skin, lubrication_.cutoff, lubrication_.cutoff));
+  if (!comm->ghost_velocity)
+    fail("lub_pairs needs the velocities of ghost atoms: add 'communicate single vel yes'");
+  const int request = neighbor->request(this);
+  neighbor->requests[request]->pair = 0;
+  neighbor->requests[request]->fix = 1;
+  neighbor->requests[request]->half = 0;
+  neighbor->requests[request]->gran = 1;
+}
+
+void FixLbMbb::init_list(int, NeighList *list) { pair_list_ = list; }
+
+void FixLbMbb::add_pair_lubrication()
+{
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  const int nlocal = atom->nlocal;
+  for (int ii = 0; ii < pair_list_->inum; ++ii) {
+    const int i = pair_list_->ilist[ii];
+    if (!(atom->mask[i] & groupbit)) continue;
+    const int *neighbours = pair_list_->firstneigh[i];
+    for (int jj = 0; jj < pair_list_->numneigh[i]; ++jj) {
+      const int j = neighbours[jj] & NEIGHMASK;
+      if (!(atom->mask[j] & groupbit)) continue;
+      // Ghost velocities lag half a step at most; the pair force uses them.
+      const std::array<double, 3> F = lbdem::pair_lubrication_force(
+          lubrication_, mu_, x[i], v[i], atom->radius[i], atom->rmass[i], x[j], v[j], atom->radius[j],
+          atom->rmass[j], update->dt, geometry_.dimension);
+      for (int a = 0; a < 3; ++a) {
+        if (i < nlocal) f[i][a] += F[a];
+        if (j < nlocal) f[j][a] -= F[a];
+      }
     }
   }
 }

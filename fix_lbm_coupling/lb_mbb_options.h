@@ -31,6 +31,7 @@
 //   lubrication yes|no  particle-wall lubrication (Eq. 21-22)  default: yes
 //   lub_cutoff H  lubrication cut-off gap h_c [dx]             default: 1
 //   lub_min_gap H smallest gap the lubrication law sees [dx]   default: 0.01
+//   lub_pairs yes|no  particle-particle lubrication as well     default: no
 //   threads N     OpenMP threads of the fluid, 0 = OMP default default: 1
 //   gravity gx gy gz  the gravity the deck applies to the particles
 //                 (fix gravity) [m/s^2], so the fluid can match it: along
@@ -82,6 +83,7 @@ struct LbMbbOptions {
   bool lubrication = true;
   double lub_cutoff = 1.0;   // [dx]
   double lub_min_gap = 0.01; // [dx]
+  bool lub_pairs = false;
   int threads = 1;  // the fix runs one rank per core; threads are opt-in
   std::array<double, 3> gravity{0.0, 0.0, 0.0};  // [m/s^2]
   std::array<std::optional<std::array<double, 3>>, 6> wall_velocity;  // [m/s], per face

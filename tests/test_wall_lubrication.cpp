@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "check.h"
+#include "pair_lubrication.h"
 #include "wall_lubrication.h"
 
 using namespace lbdem_test;
@@ -58,6 +59,24 @@ int main() {
       const auto F = lbdem::wall_lubrication_force(walls, law, mu, x, vel, r);
       check_near(n + " upper wall, receding: F_y / analytic", F[1] / analytic(h), 1.0, 1e-12);
     }
+  }
+  {  // pairs: reduced radius a* = r1 r2 / (r1 + r2), relative normal velocity, action = reaction
+    lbm::LubricationLaw law;
+    law.cutoff = dx;
+    law.min_gap = 0.01 * dx;
+    const double r2 = 2 * r, h = 0.3 * dx;
+    const double xi[3] = {0, 0, 0}, xj[3] = {r + r2 + h, 0, 0};
+    const double vi[3] = {v, 0.5 * v, 0}, vj[3] = {-v, 0, 0};  // closing at 2 v; tangential part ignored
+    const auto F = lbdem::pair_lubrication_force(law, mu, xi, vi, r, 1.0, xj, vj, r2, 1.0, 0.0, 2);
+    const double a = r * r2 / (r + r2);
+    const double expected = -6 * M_PI * mu * a * a * (2 * v) * (1 / h - 1 / law.cutoff);
+    check_near("pair: F_x / analytic (sphere law, a*)", F[0] / expected, 1.0, 1e-12);
+    check_near("pair: no force across the line of centres", F[1], 0.0, 0.0);
+    const auto G = lbdem::pair_lubrication_force(law, mu, xj, vj, r2, 1.0, xi, vi, r, 1.0, 0.0, 2);
+    check_near("pair: action = reaction", G[0] / F[0], -1.0, 1e-12);
+    const double xf[3] = {r + r2 + 1.2 * dx, 0, 0};
+    check_near("pair: none above the cut-off",
+               lbdem::pair_lubrication_force(law, mu, xi, vi, r, 1.0, xf, vj, r2, 1.0, 0.0, 2)[0], 0.0, 0.0);
   }
   {  // the stability cap: K <= m / dt, so the approach stops within a step
     lbm::LubricationLaw law;
