@@ -31,15 +31,11 @@ bench::AaKernelPair<R> kernels_of(const std::string& variant) {
   if (variant == "zmm")
     return {&bench::aa_stream_collide_zmm<L, R, Coll, false>,
             &bench::aa_stream_collide_zmm<L, R, Coll, true>};
-  throw std::invalid_argument("unknown variant '" + variant + "' (library, zmm, bgk-pairwise)");
+  throw std::invalid_argument("unknown variant '" + variant + "' (library, zmm)");
 }
 
 template <class L, class R>
 bench::AaKernelPair<R> kernels_of(const std::string& variant, lbm::Collision c) {
-  // BGK computed by the library's TRT code with omega- = omega+ (the box
-  // sets omega- = 1/tau for BGK): the same operator in the pairwise form,
-  // where c_i . u and the equilibrium terms are computed once per +/- pair.
-  if (variant == "bgk-pairwise") return kernels_of<L, R, lbm::TRT<L, R, true>>("library");
   if (c == lbm::Collision::TRT) return kernels_of<L, R, lbm::TRT<L, R, true>>(variant);
   return kernels_of<L, R, lbm::BGK<L, R, true>>(variant);
 }
@@ -61,7 +57,6 @@ void run_case(const bench::LatticeCase& c, const std::string& precision, lbm::Co
   reference.step(s.check_steps, kernels_of<L, R>("library", coll), 1);
   const double bytes_per_update = 2.0 * L::Q * sizeof(R);
   for (const std::string& v : variants) {
-    if (v == "bgk-pairwise" && coll != lbm::Collision::BGK) continue;  // BGK only
     const bench::AaKernelPair<R> k = kernels_of<L, R>(v, coll);
     box.initialise();
     box.step(s.check_steps, k, threads.back());
@@ -94,9 +89,10 @@ int benchmark_main(int argc, char** argv) {
   const auto cases = opt.words("cases", "D2Q9:4000x4000,D3Q19:256", "lattices STENCIL:NXxNY[xNZ], periodic");
   const auto precisions = opt.words("precisions", "double,single", "storage precisions");
   const auto collisions = opt.words("collisions", "bgk,trt", "collision operators (bgk, trt)");
-  const auto variants = opt.words("variants", "library,zmm,bgk-pairwise",
+  const auto variants = opt.words("variants", "library,zmm",
                                   "kernels to time: library; zmm (the same asking for 512-bit "
-                                  "vectors); bgk-pairwise (BGK through the TRT code, BGK only)");
+                                  "vectors by a target attribute, for builds without "
+                                  "-mprefer-vector-width=512)");
   const auto thread_list = opt.integers("threads", "1,2", "OpenMP thread counts");
   Settings s;
   s.tau = opt.real("tau", 0.8, "relaxation time");

@@ -27,33 +27,59 @@ struct CollisionParams {
   R force[3];     // body force density, lattice units
 };
 
+// The collision in +/- pairs of directions: the symmetric part of each pair
+// relaxes with omega_plus, the antisymmetric part with omega_minus, and the
+// Guo source is split the same way. Working per pair halves the products
+// c_i . u and c_i . F (each serves both directions of the pair).
+template <class L, class R, bool Forced>
+[[gnu::always_inline]] inline void collide_in_pairs(R g[], R wp, R wm, const R force[3]) {
+  R drho, j[3];
+  shifted_moments<L, R>(g, drho, j);
+  const R rho = R(1) + drho;
+  const R inv_rho = R(1) / rho;
+  R u[3];
+#pragma GCC unroll 3
+  for (int a = 0; a < 3; ++a) u[a] = (j[a] + (Forced ? R(0.5) * force[a] : R(0))) * inv_rho;
+  const R uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+  const R uF = Forced ? u[0] * force[0] + u[1] * force[1] + u[2] * force[2] : R(0);
+  const R kp = R(1) - R(0.5) * wp, km = R(1) - R(0.5) * wm;
+
+  // Rest direction: symmetric part only.
+  {
+    const R w = R(L::w[0]);
+    const R geq = w * drho + w * rho * (R(-1.5) * uu);
+    g[0] = g[0] - wp * (g[0] - geq) + (Forced ? kp * w * R(-3) * uF : R(0));
+  }
+  // Pairs (i, i+1) are opposite directions.
+#pragma GCC unroll 32
+  for (int i = 1; i < L::Q; i += 2) {
+    const R cx = R(L::c[i][0]), cy = R(L::c[i][1]), cz = R(L::c[i][2]);
+    const R cu = cx * u[0] + cy * u[1] + cz * u[2];
+    const R w = R(L::w[i]);
+    const R eq_sym = w * drho + w * rho * (R(4.5) * cu * cu - R(1.5) * uu);
+    const R eq_anti = w * rho * R(3) * cu;
+    const R g_sym = R(0.5) * (g[i] + g[i + 1]);
+    const R g_anti = R(0.5) * (g[i] - g[i + 1]);
+    R d_sym = -wp * (g_sym - eq_sym);
+    R d_anti = -wm * (g_anti - eq_anti);
+    if constexpr (Forced) {
+      const R cF = cx * force[0] + cy * force[1] + cz * force[2];
+      d_sym += kp * w * (R(9) * cu * cF - R(3) * uF);
+      d_anti += km * w * R(3) * cF;
+    }
+    g[i] += d_sym + d_anti;
+    g[i + 1] += d_sym - d_anti;
+  }
+}
+
+// BGK: both parts relax at 1/tau. Written in pairs as well: the same
+// arithmetic per direction as the textbook form, about 20 % faster
+// (benchmarks/: bench_kernel_variants, bgk-pairwise), equal to round-off.
 template <class L, class R, bool Forced>
 struct BGK {
   static constexpr const char* name = "BGK";
   [[gnu::always_inline]] static inline void collide(R g[], const CollisionParams<R>& p) {
-    R drho, j[3];
-    shifted_moments<L, R>(g, drho, j);
-    const R rho = R(1) + drho;
-    const R inv_rho = R(1) / rho;
-    R u[3];
-#pragma GCC unroll 3
-    for (int a = 0; a < 3; ++a) u[a] = (j[a] + (Forced ? R(0.5) * p.force[a] : R(0))) * inv_rho;
-    const R uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    const R omega = p.omega_plus;
-    const R uF = Forced ? u[0] * p.force[0] + u[1] * p.force[1] + u[2] * p.force[2] : R(0);
-#pragma GCC unroll 32
-    for (int i = 0; i < L::Q; ++i) {
-      const R cx = R(L::c[i][0]), cy = R(L::c[i][1]), cz = R(L::c[i][2]);
-      const R cu = cx * u[0] + cy * u[1] + cz * u[2];
-      const R w = R(L::w[i]);
-      const R geq = w * drho + w * rho * (R(3) * cu + R(4.5) * cu * cu - R(1.5) * uu);
-      R gi = g[i] - omega * (g[i] - geq);
-      if constexpr (Forced) {
-        const R cF = cx * p.force[0] + cy * p.force[1] + cz * p.force[2];
-        gi += (R(1) - R(0.5) * omega) * w * (R(3) * (cF - uF) + R(9) * cu * cF);
-      }
-      g[i] = gi;
-    }
+    collide_in_pairs<L, R, Forced>(g, p.omega_plus, p.omega_plus, p.force);
   }
 };
 
@@ -61,44 +87,7 @@ template <class L, class R, bool Forced>
 struct TRT {
   static constexpr const char* name = "TRT";
   [[gnu::always_inline]] static inline void collide(R g[], const CollisionParams<R>& p) {
-    R drho, j[3];
-    shifted_moments<L, R>(g, drho, j);
-    const R rho = R(1) + drho;
-    const R inv_rho = R(1) / rho;
-    R u[3];
-#pragma GCC unroll 3
-    for (int a = 0; a < 3; ++a) u[a] = (j[a] + (Forced ? R(0.5) * p.force[a] : R(0))) * inv_rho;
-    const R uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    const R wp = p.omega_plus, wm = p.omega_minus;
-    const R uF = Forced ? u[0] * p.force[0] + u[1] * p.force[1] + u[2] * p.force[2] : R(0);
-    const R kp = R(1) - R(0.5) * wp, km = R(1) - R(0.5) * wm;
-
-    // Rest direction: symmetric part only.
-    {
-      const R w = R(L::w[0]);
-      const R geq = w * drho + w * rho * (R(-1.5) * uu);
-      g[0] = g[0] - wp * (g[0] - geq) + (Forced ? kp * w * R(-3) * uF : R(0));
-    }
-    // Pairs (i, i+1) are opposite directions.
-#pragma GCC unroll 32
-    for (int i = 1; i < L::Q; i += 2) {
-      const R cx = R(L::c[i][0]), cy = R(L::c[i][1]), cz = R(L::c[i][2]);
-      const R cu = cx * u[0] + cy * u[1] + cz * u[2];
-      const R w = R(L::w[i]);
-      const R eq_sym = w * drho + w * rho * (R(4.5) * cu * cu - R(1.5) * uu);
-      const R eq_anti = w * rho * R(3) * cu;
-      const R g_sym = R(0.5) * (g[i] + g[i + 1]);
-      const R g_anti = R(0.5) * (g[i] - g[i + 1]);
-      R d_sym = -wp * (g_sym - eq_sym);
-      R d_anti = -wm * (g_anti - eq_anti);
-      if constexpr (Forced) {
-        const R cF = cx * p.force[0] + cy * p.force[1] + cz * p.force[2];
-        d_sym += kp * w * (R(9) * cu * cF - R(3) * uF);
-        d_anti += km * w * R(3) * cF;
-      }
-      g[i] += d_sym + d_anti;
-      g[i + 1] += d_sym - d_anti;
-    }
+    collide_in_pairs<L, R, Forced>(g, p.omega_plus, p.omega_minus, p.force);
   }
 };
 
