@@ -109,11 +109,9 @@ void ParticleCoupling::cover_cells(const std::vector<Particle>& particles) {
 void ParticleCoupling::cover_trapped_cells(const std::vector<Particle>& particles) {
   const int Q = lattice_.q();
   const CellFlag* flags = lattice_.flag_data();
+  // Ghost cells count too: their owner comes from the images, their wall
+  // flag from the faces.
   auto solid = [&](int x, int y, int z) {
-    if (!grid_.interior(x, y, z)) {
-      const std::int64_t g = grid_.index(x, y, z);
-      return owner_[std::size_t(g)] >= 0 || flags[g] == CellFlag::Wall || flags[g] == CellFlag::MovingWall;
-    }
     const std::int64_t n = grid_.index(x, y, z);
     return owner_[std::size_t(n)] >= 0 || flags[n] == CellFlag::Wall || flags[n] == CellFlag::MovingWall;
   };
