@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One dense-channel case: packing, lbdem run, analysis.
 #   run_case.sh OUT_DIR PHI D_CELLS RE0 LBM_STEPS [SEED]
-# Needs a build in build/ (scripts/build.sh).
+# Needs a build in build/ (scripts/build.sh). Disks start at least
+# LBDEM_PACK_GAP cells apart (default 1: every gap resolved by a fluid cell).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
@@ -11,7 +12,8 @@ out=$(cd "$out" && pwd)
 dx=4e-5 lambda=150
 # 2D: LIGGGHTS reads a density per area, rho_p * dx for the one-cell-deep disk.
 "$top/build/fix_lbm_coupling/lbdem_pack" --length 500 --height 100 --diameter "$d" --phi "$phi" \
-  --dx $dx --density $(awk "BEGIN{print 1000*$dx}") --seed "$seed" --out "$out/particles.data"
+  --dx $dx --density $(awk "BEGIN{print 1000*$dx}") --seed "$seed" --gap "${LBDEM_PACK_GAP:-1.0}" \
+  --out "$out/particles.data"
 dump_every=$(( steps / 50 > 0 ? steps / 50 : 1 ))
 start=$(date +%s.%N)
 (cd "$out" && "$top/build/fix_lbm_coupling/lbdem" -in "$here/in.dense_channel" -log log.lammps -screen screen.txt \
