@@ -333,11 +333,6 @@ void FixLbMbb::advance_fluid_one_step()
   write_fields();
 }
 
-bigint FixLbMbb::coupled_particle_count() const
-{
-  return group->count(igroup);
-}
-
 void FixLbMbb::step_lattice()
 {
   const long cells = lattice_->fluid_cells();

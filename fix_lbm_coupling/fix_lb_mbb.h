@@ -105,7 +105,6 @@ class FixLbMbb : public Fix {
   // One LBM step (DESIGN.md, "One LBM step"): the particle pieces live in
   // fix_lb_mbb_particles.cpp, the lattice and coupling in lbm_solver.
   void advance_fluid_one_step();
-  bigint coupled_particle_count() const;
   void map_particles_to_lattice();  // 1-2: solid cells, transitions, boundary links
   void step_lattice();              // 3-4: collide, stream, bounce back (lbm::Lattice)
   void collect_link_forces();       // 4: momentum exchange on the links (Ladd 1994)
