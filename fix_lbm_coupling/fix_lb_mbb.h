@@ -93,6 +93,7 @@ class FixLbMbb : public Fix {
   void check_box_unchanged() const;
   void check_timestep() const;
   void check_particles() const;
+  void group_radius_range(double &rmin, double &rmax) const;
   void resolve_contact_time();  // reports t_c / dt_DEM; subcycle auto picks lambda
   void set_subcycle(int lambda);
   void set_timestep(double dt);   // as fix dt/reset: elapsed time kept, integrators told

@@ -72,18 +72,25 @@ void FixLbMbb::set_arrays(int i)
    checks
 ------------------------------------------------------------------------- */
 
-void FixLbMbb::check_particles() const
+// Smallest and largest particle radius of the group over all ranks
+// (rmax = 0 when the group is empty).
+void FixLbMbb::group_radius_range(double &rmin, double &rmax) const
 {
-  double rmax = 0.0, rmin = 1e300;
+  double extremes[2] = {0.0, -1e300};  // max radius, max of -radius
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->mask[i] & groupbit) {
-      rmax = std::max(rmax, atom->radius[i]);
-      rmin = std::min(rmin, atom->radius[i]);
+      extremes[0] = std::max(extremes[0], atom->radius[i]);
+      extremes[1] = std::max(extremes[1], -atom->radius[i]);
     }
-  double global[2] = {rmax, -rmin};
-  MPI_Allreduce(MPI_IN_PLACE, global, 2, MPI_DOUBLE, MPI_MAX, world);
-  rmax = global[0];
-  rmin = -global[1];
+  MPI_Allreduce(MPI_IN_PLACE, extremes, 2, MPI_DOUBLE, MPI_MAX, world);
+  rmax = extremes[0];
+  rmin = -extremes[1];
+}
+
+void FixLbMbb::check_particles() const
+{
+  double rmin, rmax;
+  group_radius_range(rmin, rmax);
   if (rmax <= 0.0) return;  // no particles: a pure fluid
   for (const lbdem::WallPlane &w : walls_) {
     const double gap = box_.hi[w.axis] - box_.lo[w.axis];
@@ -102,10 +109,8 @@ void FixLbMbb::check_particles() const
 // within radius + 1.5 dx of the face.
 void FixLbMbb::check_ghost_cutoff() const
 {
-  double rmax = 0.0;
-  for (int i = 0; i < atom->nlocal; ++i)
-    if (atom->mask[i] & groupbit) rmax = std::max(rmax, atom->radius[i]);
-  MPI_Allreduce(MPI_IN_PLACE, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  double rmin, rmax;
+  group_radius_range(rmin, rmax);
   if (rmax <= 0.0) return;
   const double needed = rmax + 1.5 * geometry_.dx;
   for (int a = 0; a < geometry_.dimension; ++a) {

@@ -79,12 +79,14 @@ int main() {
     ref->step(30001);
     check_below("Poiseuille, Obstacle rows vs face walls: max field difference",
                 max_difference(*ch.lat, *ref, nx, ny), 0.0);
-    double fx = 0, fy = 0;
+    double fx = 0, fy = 0, f_in_mismatch = 0;
     for (const lbm::MovingLink& l : ch.links) {
       const double f_in = l.f_out + lbm::bounce_back_correction(*ch.lat, l.dir, l.velocity);
+      f_in_mismatch = std::max(f_in_mismatch, std::fabs(l.f_in - f_in));
       fx += ch.lat->velocity(l.dir)[0] * (l.f_out + f_in);
       fy += ch.lat->velocity(l.dir)[1] * (l.f_out + f_in);
     }
+    check_below("reported f_in = f_out + bounce_back_correction", f_in_mismatch, 1e-15);
     const double expected = g * nx * ny;
     check_near("momentum exchange on the walls / (g N_fluid)", fx / expected, 1.0, 1e-9);
     check_below("net normal force on the two walls / (g N_fluid)", std::fabs(fy) / expected, 1e-9);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "lbm/bounce_back.h"
 #include "lbm/descriptors.h"
 #include "link_passes.h"
 
@@ -69,9 +70,7 @@ std::unique_ptr<Lattice> make_lattice(const Config& cfg) {
 }
 
 double bounce_back_correction(const Lattice& lattice, int dir, const std::array<double, 3>& u_b) {
-  const std::array<int, 3>& c = lattice.velocity(dir);
-  const double cu = c[0] * u_b[0] + c[1] * u_b[1] + c[2] * u_b[2];
-  return -2.0 * lattice.weight(dir) * cu / cs2;
+  return moving_wall_term(lattice.velocity(dir), lattice.weight(dir), u_b.data());
 }
 
 }  // namespace lbm

@@ -323,7 +323,9 @@ class LatticeImpl final : public Lattice {
     if (!moving_) return;
     for (MovingLink& l : *moving_) {
       const double corr = moving_surface_correction<L>(l.dir, l.velocity.data());
-      l.f_out = double(bounce_link<L, R, AfterOdd>(p, s, offset_, l.cell, l.dir, corr)) + L::w[l.dir];
+      const R out = bounce_link<L, R, AfterOdd>(p, s, offset_, l.cell, l.dir, corr);
+      l.f_out = double(out) + L::w[l.dir];
+      l.f_in = double(out + R(corr)) + L::w[l.dir];  // as stored
     }
   }
 

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "lbm/bounce_back.h"
 #include "lbm/descriptors.h"
 
 namespace lbm::detail {
@@ -43,8 +44,7 @@ inline R bounce_link(R* pops, std::int64_t stride, const std::int64_t* offset, s
 
 template <class L>
 inline double moving_surface_correction(int dir, const double u[3]) {
-  const double cu = L::c[dir][0] * u[0] + L::c[dir][1] * u[1] + L::c[dir][2] * u[2];
-  return -2.0 * L::w[dir] * cu / cs2;
+  return moving_wall_term(L::c[dir], L::w[dir], u);
 }
 
 }  // namespace lbm::detail

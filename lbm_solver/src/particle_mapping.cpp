@@ -9,6 +9,16 @@
 
 namespace lbm {
 
+namespace {
+// Force f applied at lever arm r from the centre: force and torque r x f.
+void add_load(HydroLoad& load, const double r[3], const std::array<double, 3>& f) {
+  for (int a = 0; a < 3; ++a) load.force[a] += f[a];
+  load.torque[0] += r[1] * f[2] - r[2] * f[1];
+  load.torque[1] += r[2] * f[0] - r[0] * f[2];
+  load.torque[2] += r[0] * f[1] - r[1] * f[0];
+}
+}  // namespace
+
 ParticleCoupling::ParticleCoupling(Lattice& lattice, CouplingOptions options)
     : lattice_(lattice),
       options_(options),
@@ -57,11 +67,7 @@ void ParticleCoupling::add_impulse(int k, const std::array<double, 3>& at,
                                    const std::array<double, 3>& impulse) {
   const Particle& p = particles_[std::size_t(k)];
   const double r[3] = {at[0] - p.x[0], at[1] - p.x[1], dim_ == 3 ? at[2] - p.x[2] : 0.0};
-  HydroLoad& l = transition_loads_[std::size_t(k)];
-  for (int a = 0; a < 3; ++a) l.force[a] += impulse[a];
-  l.torque[0] += r[1] * impulse[2] - r[2] * impulse[1];
-  l.torque[1] += r[2] * impulse[0] - r[0] * impulse[2];
-  l.torque[2] += r[0] * impulse[1] - r[1] * impulse[0];
+  add_load(transition_loads_[std::size_t(k)], r, impulse);
 }
 
 int ParticleCoupling::owner(int x, int y, int z) const { return owner_[std::size_t(grid_.index(x, y, z))]; }
@@ -202,6 +208,7 @@ void ParticleCoupling::apply_transitions(const std::vector<Particle>& particles)
 void ParticleCoupling::build_links(const std::vector<Particle>& particles) {
   links_.clear();
   link_owner_.clear();
+  link_arm_.clear();
   const int Q = lattice_.q();
   const CellFlag* flags = lattice_.flag_data();
   for (std::size_t k = 0; k < particles.size(); ++k) {
@@ -228,8 +235,9 @@ void ParticleCoupling::build_links(const std::vector<Particle>& particles) {
             // Ladd's boundary node: the middle of the link.
             const std::array<double, 3> mid = {fx + 0.5 + 0.5 * ci[0], fy + 0.5 + 0.5 * ci[1],
                                                dim_ == 3 ? fz + 0.5 + 0.5 * ci[2] : 0.0};
-            links_.push_back({f, i, surface_velocity(p, mid), 0.0});
+            links_.push_back({f, i, surface_velocity(p, mid), 0.0, 0.0});
             link_owner_.push_back(std::int32_t(k));
+            link_arm_.push_back({mid[0] - p.x[0], mid[1] - p.x[1], dim_ == 3 ? mid[2] - p.x[2] : 0.0});
           }
         }
   }
@@ -240,21 +248,9 @@ const std::vector<HydroLoad>& ParticleCoupling::collect() {
   loads_ = transition_loads_;
   for (std::size_t l = 0; l < links_.size(); ++l) {
     const MovingLink& link = links_[l];
-    const Particle& p = particles_[std::size_t(link_owner_[l])];
-    int x, y, z;
-    grid_.coords(link.cell, x, y, z);
-    const std::array<int, 3>& ci = lattice_.velocity(link.dir);
-    const std::array<double, 3> mid = {x + 0.5 + 0.5 * ci[0], y + 0.5 + 0.5 * ci[1],
-                                       dim_ == 3 ? z + 0.5 + 0.5 * ci[2] : 0.0};
-    const double f_in = link.f_out + bounce_back_correction(lattice_, link.dir, link.velocity);
     const std::array<double, 3> dF =
-        link_force(options_.exchange, ci, link.velocity, link.f_out, f_in);
-    HydroLoad& load = loads_[std::size_t(link_owner_[l])];
-    const double r[3] = {mid[0] - p.x[0], mid[1] - p.x[1], dim_ == 3 ? mid[2] - p.x[2] : 0.0};
-    for (int a = 0; a < 3; ++a) load.force[a] += dF[a];
-    load.torque[0] += r[1] * dF[2] - r[2] * dF[1];
-    load.torque[1] += r[2] * dF[0] - r[0] * dF[2];
-    load.torque[2] += r[0] * dF[1] - r[1] * dF[0];
+        link_force(options_.exchange, lattice_.velocity(link.dir), link.velocity, link.f_out, link.f_in);
+    add_load(loads_[std::size_t(link_owner_[l])], link_arm_[l].data(), dF);
   }
   return loads_;
 }

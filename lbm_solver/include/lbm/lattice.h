@@ -87,13 +87,14 @@ struct StabilityError : std::runtime_error {
 // A boundary link of a moving body: fluid cell `cell` (from cell_index()),
 // direction `dir` pointing into the solid cell, and the velocity of the body
 // surface at the link. After step(), f_out holds the post-collision
-// population that left the fluid cell along the link; the population that
-// came back is f_out + bounce_back_correction(dir, velocity).
+// population that left the fluid cell along the link and f_in the one that
+// came back, f_out + bounce_back_correction(dir, velocity).
 struct MovingLink {
   std::int64_t cell;
   int dir;
   std::array<double, 3> velocity;
   double f_out = 0.0;
+  double f_in = 0.0;
 };
 
 // Macroscopic fields of the interior cells, index x + nx * (y + ny * z).

@@ -113,6 +113,9 @@ class ParticleCoupling {
   std::vector<Particle> particles_;
   std::vector<MovingLink> links_;
   std::vector<std::int32_t> link_owner_;
+  // Lever arm of each link: its midpoint (Ladd's boundary node) minus the
+  // owner's centre, set when the link is built.
+  std::vector<std::array<double, 3>> link_arm_;
   std::vector<HydroLoad> transition_loads_, loads_;
   CouplingStats stats_;
 };
