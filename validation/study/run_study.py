@@ -58,21 +58,55 @@ def load_preset(name):
     return preset
 
 
+# The settings an [[override]] table of a preset may change for the cases it
+# matches, and the case keys it matches on.
+OVERRIDABLE = ("lbm_steps", "collision", "checkpoint_every", "coupling", "frame", "steady_window", "steady_tol")
+MATCH_KEYS = ("phi", "re0", "d", "seed")
+
+
+def overrides_of(preset):
+    """The preset's [[override]] tables, checked: each matches cases on some
+    of MATCH_KEYS, changes some of OVERRIDABLE and says why."""
+    tables = preset.get("override", [])
+    for k, table in enumerate(tables):
+        where = f"run_study.py: preset '{preset['name']}', override {k + 1}"
+        unknown = sorted(set(table) - set(MATCH_KEYS) - set(OVERRIDABLE) - {"why"})
+        if unknown:
+            raise SystemExit(f"{where}: unknown key '{unknown[0]}' (matches on {', '.join(MATCH_KEYS)}; "
+                             f"changes {', '.join(OVERRIDABLE)}; 'why' says why)")
+        if not any(key in table for key in MATCH_KEYS) or not any(key in table for key in OVERRIDABLE):
+            raise SystemExit(f"{where}: needs one of {', '.join(MATCH_KEYS)} to match and one of "
+                             f"{', '.join(OVERRIDABLE)} to change")
+        if not table.get("why"):
+            raise SystemExit(f"{where}: needs 'why' (the report lists it beside the cases it changes)")
+    return tables
+
+
+def matches(table, case):
+    return all(abs(table[key] - case[key]) < 1e-9 for key in MATCH_KEYS if key in table)
+
+
 def cases_of(preset):
+    overrides = overrides_of(preset)
     out = []
     for d in preset["d"]:
         for re0 in preset["re0"]:
             for phi in preset["phi"]:
                 for seed in preset["seeds"]:
                     name = f"phi{phi:.2f}_Re{re0:g}_d{d}_s{seed}"
-                    out.append({"name": name, "phi": phi, "re0": re0, "d": d, "seed": seed,
-                                "lbm_steps": preset["lbm_steps"], "collision": preset.get("collision", "bgk"),
-                                "checkpoint_every": preset.get("checkpoint_every",
-                                                               max(1, preset["lbm_steps"] // 20)),
-                                "coupling": preset.get("coupling", ""),  # "": the deck's default
-                                "frame": str(preset.get("frame", "")),   # "": the deck's default
-                                "steady_window": preset.get("steady_window", 0),
-                                "steady_tol": preset.get("steady_tol", 0.003)})
+                    case = {"name": name, "phi": phi, "re0": re0, "d": d, "seed": seed,
+                            "lbm_steps": preset["lbm_steps"], "collision": preset.get("collision", "bgk"),
+                            "checkpoint_every": preset.get("checkpoint_every",
+                                                           max(1, preset["lbm_steps"] // 20)),
+                            "coupling": preset.get("coupling", ""),  # "": the deck's default
+                            "frame": str(preset.get("frame", "")),   # "": the deck's default
+                            "steady_window": preset.get("steady_window", 0),
+                            "steady_tol": preset.get("steady_tol", 0.003)}
+                    for table in (t for t in overrides if matches(t, case)):
+                        case.update({key: table[key] for key in OVERRIDABLE if key in table})
+                        case["frame"] = str(case["frame"])
+                        case["override"] = table["why"]
+                    out.append(case)
     return out
 
 

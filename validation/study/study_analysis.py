@@ -99,7 +99,14 @@ def analyse_case(folder, case):
     with open(os.path.join(folder, "done.json")) as f:
         done = json.load(f)
     wall, wall_lower_bound = wall_of(folder, done)
-    return dict(case, t=t, yr=yr_mean, pf_t=pf, pf=pf[last].mean(), pf_err=pf[last].std(),
+    # The settings the case ran with (done.json) count, not the preset's of today.
+    ran = {key: done[key] for key in ("frame", "coupling", "collision") if key in done}
+    changed = [f"{key} {case[key]!r} in the preset, {value!r} in the run"
+               for key, value in ran.items() if str(value) != str(case[key])]
+    if changed:
+        print(f"study_analysis.py: warning: {case['name']} ran with other settings than its preset's: "
+              + "; ".join(changed))
+    return dict(case, **ran, t=t, yr=yr_mean, pf_t=pf, pf=pf[last].mean(), pf_err=pf[last].std(),
                 yr_end=yr_mean[last].mean(), drift=slope,
                 steady=abs(slope) < DRIFT_LIMIT and t[-1] - t[len(t) // 2] >= MIN_WINDOW,
                 profile=np.mean(profiles, axis=0), particles=len(frames[-1]["y"]),
@@ -318,16 +325,21 @@ def paper_statements(results):
     return rows
 
 
+def frame_of(r):
+    """The lattice frame speed [U_max] a case ran at ('' in a case: the deck's default)."""
+    return float(r["frame"]) if str(r.get("frame", "")) != "" else float(deck_default("frame"))
+
+
 def write_report(preset, results, missing, fit, out, snapshots=()):
     paper_pf = lambda r: pf_law(focusing_number(r["re0"], r["phi"], PAPER["m"], PAPER["n"]),
                                 PAPER["a"], PAPER["b"], PAPER["c"])
     with open(os.path.join(out, "cases.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["case", "phi", "re0", "d", "particles", "lbm_steps", "P_f", "P_f_spread", "P_f_paper_fit",
+        w.writerow(["case", "phi", "re0", "d", "frame", "particles", "lbm_steps", "P_f", "P_f_spread", "P_f_paper_fit",
                     "mean_abs_yr", "drift_per_1e5", "steady", "stopped_steady", "wall_s",
                     "wall_lower_bound"])
         for r in results:
-            w.writerow([r["name"], r["phi"], r["re0"], r["d"], r["particles"], r["steps_run"], f"{r['pf']:.4f}",
+            w.writerow([r["name"], r["phi"], r["re0"], r["d"], frame_of(r), r["particles"], r["steps_run"], f"{r['pf']:.4f}",
                         f"{r['pf_err']:.4f}", f"{paper_pf(r):.4f}", f"{r['yr_end']:.4f}", f"{r['drift']:.4f}",
                         r["steady"], bool(r.get("steady_stop")), f"{r['wall']:.0f}",
                         bool(r.get("wall_lower_bound"))])
@@ -349,16 +361,19 @@ def write_report(preset, results, missing, fit, out, snapshots=()):
         frame = preset.get("frame", deck_default("frame"))
         f.write(f", collision {preset.get('collision', 'bgk')}; the lattice frame moves at {float(frame):g} U_max "
                 f"along the flow (`frame`, fix lb/mbb frame_velocity; 0: the laboratory frame).\n\n")
+        for why in dict.fromkeys(c["override"] for c in cases_of(preset) if "override" in c):
+            names = [c["name"] for c in cases_of(preset) if c.get("override") == why]
+            f.write(f"Overridden by the preset for {', '.join(names)}: {why}\n\n")
         f.write(f"{len(results)} cases analysed, {len(missing)} not (yet) run or failed: {'; '.join(missing) or 'none'}. "
                 f"{full} ran the paper's full 1e6 LBM steps; the preset's length is {preset['lbm_steps']} "
                 f"({100.0 * preset['lbm_steps'] / 1e6:.0f} % of it).{stop_rule} A case counts as steady when <|y_r|> "
                 f"drifts by less than {DRIFT_LIMIT} per 1e5 LBM steps over the second half of the run, "
                 f"and that half spans at least {MIN_WINDOW} LBM steps: "
                 f"{sum(r['steady'] for r in results)} of {len(results)} are.\n\n")
-        f.write("| case | particles | LBM steps | P_f | P_f (paper's Eq. 29-30) | <\\|y_r\\|> | drift / 1e5 | steady | wall [s] |\n")
-        f.write("|---|---|---|---|---|---|---|---|---|\n")
+        f.write("| case | frame [U_max] | particles | LBM steps | P_f | P_f (paper's Eq. 29-30) | <\\|y_r\\|> | drift / 1e5 | steady | wall [s] |\n")
+        f.write("|---|---|---|---|---|---|---|---|---|---|\n")
         for r in results:
-            f.write(f"| {r['name']} | {r['particles']} | {stop_of(r)} | {r['pf']:.3f} ± {r['pf_err']:.3f} | "
+            f.write(f"| {r['name']} | {frame_of(r):g} | {r['particles']} | {stop_of(r)} | {r['pf']:.3f} ± {r['pf_err']:.3f} | "
                     f"{paper_pf(r):.3f} | {r['yr_end']:.3f} | {r['drift']:+.3f} | {'yes' if r['steady'] else 'no'} | "
                     f"{'>= ' if r.get('wall_lower_bound') else ''}{r['wall']:.0f} |\n")
         for d in sorted({r["d"] for r in results}, reverse=True):

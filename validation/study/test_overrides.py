@@ -1,0 +1,48 @@
+"""A preset's [[override]] tables (run_study.cases_of): they change the
+settings of just the cases they match, record why, and a table with an
+unknown key, nothing to match or change, or no reason stops with an error
+naming it. Also the full preset's one override (phi 50 %, Re_0 100)."""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study_check import check, exit_status  # noqa: E402
+from run_study import cases_of, load_preset  # noqa: E402
+
+base = {"name": "unit", "lbm_steps": 1000, "seeds": [1], "phi": [0.1, 0.5], "re0": [4, 100], "d": [12, 6],
+        "frame": 0.75}
+
+
+def with_override(**table):
+    return dict(base, override=[table])
+
+
+def error_of(preset):
+    try:
+        cases_of(preset)
+    except SystemExit as e:
+        return str(e)
+    return ""
+
+
+cases = cases_of(with_override(phi=0.5, re0=100, frame=0.2, lbm_steps=500, why="jams"))
+changed = [c["name"] for c in cases if c["frame"] == "0.2"]
+check("the override reaches phi 0.5, Re_0 100 at both d and no other case",
+      sorted(changed) == ["phi0.50_Re100_d12_s1", "phi0.50_Re100_d6_s1"])
+check("... with all its settings and its reason",
+      all(c["lbm_steps"] == 500 and c["override"] == "jams" for c in cases if c["name"] in changed))
+check("the other cases keep the preset's settings and have no reason",
+      all(c["frame"] == "0.75" and c["lbm_steps"] == 1000 and "override" not in c
+          for c in cases if c["name"] not in changed))
+check("a match on d alone reaches the four d = 6 cases",
+      sum(c["frame"] == "0" for c in cases_of(with_override(d=6, frame=0, why="lab"))) == 4)
+check("an unknown key is named", "'tau'" in error_of(with_override(phi=0.5, tau=0.8, why="x")))
+check("an override that matches nothing stops", "needs one of" in error_of(with_override(frame=0.2, why="x")))
+check("an override that changes nothing stops", "needs one of" in error_of(with_override(phi=0.5, why="x")))
+check("an override without a reason stops", "needs 'why'" in error_of(with_override(phi=0.5, frame=0.2)))
+full = {c["name"]: c for c in cases_of(load_preset("full"))}
+check("full preset: phi 50 %, Re_0 100 runs its lattice at 0.2 U_max",
+      full["phi0.50_Re100_d12_s1"]["frame"] == "0.2" and full["phi0.50_Re100_d6_s1"]["frame"] == "0.2")
+check("full preset: every other case at 0.75 U_max",
+      sum(c["frame"] == "0.75" for c in full.values()) == len(full) - 2)
+sys.exit(exit_status())
