@@ -1,0 +1,25 @@
+"""compare_reports.comparison on two made-up reports: every case of the
+first appears once, the second's values sit beside it (blank where it has
+no such case), and the difference ranges per Re_0 are second minus first."""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study_check import check, exit_status  # noqa: E402
+from compare_reports import comparison  # noqa: E402
+
+
+def row(name, phi, re0, pf, yr):
+    return name, {"case": name, "phi": str(phi), "re0": str(re0), "d": "12", "P_f": str(pf), "mean_abs_yr": str(yr)}
+
+
+first = dict([row("a", 0.05, 4, 0.40, 0.450), row("b", 0.20, 4, 0.30, 0.420), row("c", 0.20, 100, 0.50, 0.480)])
+second = dict([row("a", 0.05, 4, 0.45, 0.440), row("b", 0.20, 4, 0.50, 0.470)])
+lines = comparison(first, second, ("one", "two"))
+check("one line per case of the first report", sum(line.startswith("| 5 %") or line.startswith("| 20 %")
+                                                   for line in lines) == 3)
+check("the second's values beside the first's", "| 5 % | 4 | 12 | 0.40 | 0.45 | 0.450 | 0.440 |" in lines)
+check("blank where the second has no such case", "| 20 % | 100 | 12 | 0.50 |  | 0.480 |  |" in lines)
+check("difference ranges per Re_0, second minus first", "| 4 | 2 | +0.05 to +0.20 | -0.010 to +0.050 |" in lines)
+check("no range for a Re_0 without shared cases", not any(line.startswith("| 100 |") for line in lines))
+sys.exit(exit_status())
