@@ -52,6 +52,8 @@ add_test(NAME study_overrides COMMAND /usr/bin/python3 test_overrides.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/validation/study)
 add_test(NAME study_compare_reports COMMAND /usr/bin/python3 test_compare_reports.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/validation/study)
+add_test(NAME study_packing_state COMMAND /usr/bin/python3 test_packing_state.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/validation/study)
 if(LBDEM_WITH_LIGGGHTS)
   add_test(NAME study_pipeline COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/study/test_pipeline.py)
   set_tests_properties(study_pipeline PROPERTIES PROCESSORS 2)

@@ -1,9 +1,15 @@
 """Compares two study reports case by case: P_f and <|y_r|> of each case of
 the first report beside the same case of the second (blank where the second
 has none), then the range of the differences (second minus first) per Re_0.
+With --frames, for two reports whose cases ran on lattices moving at
+different speeds (cases.csv's frame), also the frame at which the disks'
+mean streamwise speed would equal the lattice's, per case: the speed is
+taken as linear in the frame between the two runs of the case (the
+spurious lift of a disk crossing the lattice is linear in its speed, and it
+moves the disks across the channel, so it changes their speed).
 
-    compare_reports.py validation/study/report_full validation/study/report_full_lab \
-        --labels frame laboratory
+    compare_reports.py validation/study/report_full_frame075 validation/study/report_full_lab \
+        --labels "frame 0.75" laboratory --frames
 
 Reads each report's cases.csv (study_analysis.py writes it); prints Markdown.
 """
@@ -39,13 +45,50 @@ def comparison(first, second, labels):
     return lines
 
 
+def co_moving_frames(first, second):
+    """Markdown lines: per phi (rows) and Re_0 (columns), the frame F at which
+    the mean disk speed u(F), linear through the two runs (F1, u1), (F2, u2)
+    of a case, equals F: F = (u1 - s F1) / (1 - s), s = (u2 - u1) / (F2 - F1).
+    Speeds and frames in U_max,0."""
+    found = {}
+    for name, row in first.items():
+        other = second.get(name)
+        if not other or "vx_mean_over_umax0" not in row or "vx_mean_over_umax0" not in other:
+            continue
+        f1, f2 = float(row["frame"]), float(other["frame"])
+        u1, u2 = float(row["vx_mean_over_umax0"]), float(other["vx_mean_over_umax0"])
+        if f1 == f2:
+            continue
+        slope = (u2 - u1) / (f2 - f1)
+        found[(float(row["phi"]), float(row["re0"]))] = ((u1 - slope * f1) / (1.0 - slope), u1, u2)
+    re0s = sorted({re0 for _, re0 in found})
+    lines = ["| phi | " + " | ".join(f"Re_0 = {re0:g}: F (u_p {row_label(first)} / {row_label(second)})"
+                                     for re0 in re0s) + " |", "|---|" + "---|" * len(re0s)]
+    for phi in sorted({phi for phi, _ in found}):
+        cells = [f"{found[(phi, re0)][0]:.2f} ({found[(phi, re0)][1]:.2f} / {found[(phi, re0)][2]:.2f})"
+                 if (phi, re0) in found else "" for re0 in re0s]
+        lines.append(f"| {100 * phi:g} % | " + " | ".join(cells) + " |")
+    return lines
+
+
+def row_label(cases):
+    """'F = x' for a report whose cases all ran at one frame x."""
+    frames = {row.get("frame", "?") for row in cases.values()}
+    return f"F = {frames.pop()}" if len(frames) == 1 else "F mixed"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("first", help="report folder (its cases.csv)")
     ap.add_argument("second", help="report folder to compare with")
     ap.add_argument("--labels", nargs=2, default=("first", "second"), metavar=("FIRST", "SECOND"))
+    ap.add_argument("--frames", action="store_true", help="also the co-moving frame per case (see above)")
     args = ap.parse_args()
-    print("\n".join(comparison(read_cases(args.first), read_cases(args.second), args.labels)))
+    first, second = read_cases(args.first), read_cases(args.second)
+    print("\n".join(comparison(first, second, args.labels)))
+    if args.frames:
+        print("\nFrame F [U_max,0] at which the disks' mean speed equals the lattice's:\n")
+        print("\n".join(co_moving_frames(first, second)))
 
 
 if __name__ == "__main__":

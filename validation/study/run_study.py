@@ -83,7 +83,11 @@ def overrides_of(preset):
 
 
 def matches(table, case):
-    return all(abs(table[key] - case[key]) < 1e-9 for key in MATCH_KEYS if key in table)
+    """Whether an override applies to a case: each match key it gives is the
+    case's value, or a list holding it."""
+    def among(wanted, value):
+        return any(abs(w - value) < 1e-9 for w in (wanted if isinstance(wanted, list) else [wanted]))
+    return all(among(table[key], case[key]) for key in MATCH_KEYS if key in table)
 
 
 def cases_of(preset):

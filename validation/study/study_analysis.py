@@ -39,6 +39,7 @@ TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(TOP, "examples", "dense_channel"))
 from dense_snapshot import draw_snapshot, dumps_of, last_fields, read_dump  # noqa: E402
+from packing_state import close_pairs, plug_state  # noqa: E402
 from run_study import cases_of, first_error, load_preset  # noqa: E402
 from volume_fraction import area_fraction_profile  # noqa: E402
 
@@ -47,6 +48,7 @@ NU = 1e-6  # Table I [m^2/s]: U_max,0 = 1.5 Re_0 nu / D
 PAPER = {"m": 0.36, "n": 2.33, "a": 0.50, "b": 0.01, "c": 6.51}
 DRIFT_LIMIT = 0.02  # |d<|y_r|>/dt| per 1e5 LBM steps for "steady"
 MIN_WINDOW = 50000  # LBM steps the second half must span to judge it
+CLOSE_GAP = 0.1  # cells: a pair of disks closer than this counts as "close" (packing_state)
 DENSE_DECK = os.path.join(TOP, "examples", "dense_channel", "in.dense_channel")
 
 
@@ -106,7 +108,12 @@ def analyse_case(folder, case):
     if changed:
         print(f"study_analysis.py: warning: {case['name']} ran with other settings than its preset's: "
               + "; ".join(changed))
-    return dict(case, **ran, t=t, yr=yr_mean, pf_t=pf, pf=pf[last].mean(), pf_err=pf[last].std(),
+    # How jammed the last dump is: disks in contact (overlapping in the DEM),
+    # pairs nearly so, and the streamwise speed of the disks against U_max,0.
+    final = frames[-1]
+    plug = plug_state(final, L_CELLS * DX, CLOSE_GAP * DX, 1.5 * case["re0"] * NU / D)
+    plug["contacts"] = close_pairs(final["x"], final["y"], final["radius"], L_CELLS * DX, 0.0)
+    return dict(case, **ran, **plug, t=t, yr=yr_mean, pf_t=pf, pf=pf[last].mean(), pf_err=pf[last].std(),
                 yr_end=yr_mean[last].mean(), drift=slope,
                 steady=abs(slope) < DRIFT_LIMIT and t[-1] - t[len(t) // 2] >= MIN_WINDOW,
                 profile=np.mean(profiles, axis=0), particles=len(frames[-1]["y"]),
@@ -337,12 +344,13 @@ def write_report(preset, results, missing, fit, out, snapshots=()):
         w = csv.writer(f)
         w.writerow(["case", "phi", "re0", "d", "frame", "particles", "lbm_steps", "P_f", "P_f_spread", "P_f_paper_fit",
                     "mean_abs_yr", "drift_per_1e5", "steady", "stopped_steady", "wall_s",
-                    "wall_lower_bound"])
+                    "wall_lower_bound", "contacts", "close_pairs", "vx_mean_over_umax0", "vx_spread_over_umax0"])
         for r in results:
             w.writerow([r["name"], r["phi"], r["re0"], r["d"], frame_of(r), r["particles"], r["steps_run"], f"{r['pf']:.4f}",
                         f"{r['pf_err']:.4f}", f"{paper_pf(r):.4f}", f"{r['yr_end']:.4f}", f"{r['drift']:.4f}",
                         r["steady"], bool(r.get("steady_stop")), f"{r['wall']:.0f}",
-                        bool(r.get("wall_lower_bound"))])
+                        bool(r.get("wall_lower_bound")), r["contacts"], r["close_pairs"], f"{r['vx_mean']:.4f}",
+                        f"{r['vx_spread']:.4f}"])
     with open(os.path.join(out, "fit.json"), "w") as f:
         json.dump(fit, f, indent=1)
     full = sum(r["steps_run"] >= 1_000_000 for r in results)
@@ -370,11 +378,15 @@ def write_report(preset, results, missing, fit, out, snapshots=()):
                 f"drifts by less than {DRIFT_LIMIT} per 1e5 LBM steps over the second half of the run, "
                 f"and that half spans at least {MIN_WINDOW} LBM steps: "
                 f"{sum(r['steady'] for r in results)} of {len(results)} are.\n\n")
-        f.write("| case | frame [U_max] | particles | LBM steps | P_f | P_f (paper's Eq. 29-30) | <\\|y_r\\|> | drift / 1e5 | steady | wall [s] |\n")
-        f.write("|---|---|---|---|---|---|---|---|---|---|\n")
+        f.write(f"Contacts: pairs of disks overlapping in the last dump; close: nearer than {CLOSE_GAP} cells; "
+                f"u_p: the disks' mean streamwise velocity and its spread there, over U_max,0 "
+                f"(a jammed plug: many contacts, a small spread).\n\n")
+        f.write("| case | frame [U_max] | particles | LBM steps | P_f | P_f (paper's Eq. 29-30) | <\\|y_r\\|> | drift / 1e5 | steady | contacts / close | u_p / U_max,0 | wall [s] |\n")
+        f.write("|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in results:
             f.write(f"| {r['name']} | {frame_of(r):g} | {r['particles']} | {stop_of(r)} | {r['pf']:.3f} ± {r['pf_err']:.3f} | "
                     f"{paper_pf(r):.3f} | {r['yr_end']:.3f} | {r['drift']:+.3f} | {'yes' if r['steady'] else 'no'} | "
+                    f"{r['contacts']} / {r['close_pairs']} | {r['vx_mean']:.2f} ± {r['vx_spread']:.2f} | "
                     f"{'>= ' if r.get('wall_lower_bound') else ''}{r['wall']:.0f} |\n")
         for d in sorted({r["d"] for r in results}, reverse=True):
             f.write(f"\nD/d = {D_CELLS / d:.1f} (d = {d}): P_f / <|y_r|> (LBM steps run; s: stopped steady)\n\n")

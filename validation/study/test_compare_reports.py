@@ -1,12 +1,14 @@
 """compare_reports.comparison on two made-up reports: every case of the
 first appears once, the second's values sit beside it (blank where it has
-no such case), and the difference ranges per Re_0 are second minus first."""
+no such case), and the difference ranges per Re_0 are second minus first;
+the co-moving frame of a case whose disks move at 0.3 U_max on a lattice at
+0.75 and at 0.15 on one at rest is 0.1875 (u(F) = 0.15 + 0.2 F = F)."""
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study_check import check, exit_status  # noqa: E402
-from compare_reports import comparison  # noqa: E402
+from compare_reports import co_moving_frames, comparison  # noqa: E402
 
 
 def row(name, phi, re0, pf, yr):
@@ -22,4 +24,11 @@ check("the second's values beside the first's", "| 5 % | 4 | 12 | 0.40 | 0.45 | 
 check("blank where the second has no such case", "| 20 % | 100 | 12 | 0.50 |  | 0.480 |  |" in lines)
 check("difference ranges per Re_0, second minus first", "| 4 | 2 | +0.05 to +0.20 | -0.010 to +0.050 |" in lines)
 check("no range for a Re_0 without shared cases", not any(line.startswith("| 100 |") for line in lines))
+moving = {"a": dict(first["a"], frame="0.75", vx_mean_over_umax0="0.3")}
+resting = {"a": dict(first["a"], frame="0.0", vx_mean_over_umax0="0.15")}
+frames = co_moving_frames(moving, resting)
+check("co-moving frame 0.1875 from speeds 0.3 at F = 0.75 and 0.15 at F = 0",
+      any(line.startswith("| 5 % | 0.19 (0.30 / 0.15) |") for line in frames))
+check("no frame for a case run twice at the same frame",
+      len(co_moving_frames(moving, {"a": dict(moving["a"])})) == 2)
 sys.exit(exit_status())

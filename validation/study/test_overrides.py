@@ -1,7 +1,7 @@
 """A preset's [[override]] tables (run_study.cases_of): they change the
 settings of just the cases they match, record why, and a table with an
 unknown key, nothing to match or change, or no reason stops with an error
-naming it. Also the full preset's one override (phi 50 %, Re_0 100)."""
+naming it. Also the full preset's frames per phi."""
 import os
 import sys
 
@@ -36,13 +36,16 @@ check("the other cases keep the preset's settings and have no reason",
           for c in cases if c["name"] not in changed))
 check("a match on d alone reaches the four d = 6 cases",
       sum(c["frame"] == "0" for c in cases_of(with_override(d=6, frame=0, why="lab"))) == 4)
+check("a list matches any of its values",
+      sorted(c["name"] for c in cases_of(with_override(re0=[4, 100], phi=0.1, d=12, frame=0, why="l"))
+             if c["frame"] == "0") == ["phi0.10_Re100_d12_s1", "phi0.10_Re4_d12_s1"])
 check("an unknown key is named", "'tau'" in error_of(with_override(phi=0.5, tau=0.8, why="x")))
 check("an override that matches nothing stops", "needs one of" in error_of(with_override(frame=0.2, why="x")))
 check("an override that changes nothing stops", "needs one of" in error_of(with_override(phi=0.5, why="x")))
 check("an override without a reason stops", "needs 'why'" in error_of(with_override(phi=0.5, frame=0.2)))
 full = {c["name"]: c for c in cases_of(load_preset("full"))}
-check("full preset: phi 50 %, Re_0 100 runs its lattice at 0.2 U_max",
-      full["phi0.50_Re100_d12_s1"]["frame"] == "0.2" and full["phi0.50_Re100_d6_s1"]["frame"] == "0.2")
-check("full preset: every other case at 0.75 U_max",
-      sum(c["frame"] == "0.75" for c in full.values()) == len(full) - 2)
+frames = {0.01: "0.75", 0.05: "0.65", 0.10: "0.55", 0.20: "0.5", 0.30: "0.3", 0.40: "0.2", 0.50: "0.15"}
+check("full preset: the frame of phi at Re_0 >= 20 (0.75 at 1 %, down to 0.15 at 50 %), both d",
+      all(c["frame"] == frames[c["phi"]] for c in full.values() if c["re0"] >= 20))
+check("full preset: Re_0 = 4 keeps 0.75 at every phi", all(c["frame"] == "0.75" for c in full.values() if c["re0"] == 4))
 sys.exit(exit_status())
