@@ -3,11 +3,13 @@
 # reference paper (500 x 100 cells, phi = 10 %, d = 12 cells, Re_0 = 40, BGK,
 # Table I parameters), 30000 LBM steps (4.5 million DEM steps). Writes
 # results/main/migration.png (particles over the velocity field, <|y_r|>(t),
-# P_f(t)), results/main/summary.txt and the raw run files.
+# P_f(t)), results/main/summary.txt and the raw run files. The lattice moves
+# with the disks at 0.55 U_max, as the full study runs this phi and Re_0
+# (validation/study/README.md, "The disks' speed, and the frame per phi").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 out=results/main
 rm -rf "$out"
-bash examples/dense_channel/run_case.sh "$out" 0.1 12 40 "${LBDEM_MAIN_STEPS:-30000}" 1
+LBDEM_FRAME=${LBDEM_FRAME:-0.55} bash examples/dense_channel/run_case.sh "$out" 0.1 12 40 "${LBDEM_MAIN_STEPS:-30000}" 1
 echo "main job: picture $out/migration.png, summary $out/summary.txt"
