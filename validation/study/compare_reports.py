@@ -6,7 +6,9 @@ different speeds (cases.csv's frame), also the frame at which the disks'
 mean streamwise speed would equal the lattice's, per case: the speed is
 taken as linear in the frame between the two runs of the case (the
 spurious lift of a disk crossing the lattice is linear in its speed, and it
-moves the disks across the channel, so it changes their speed).
+moves the disks across the channel, so it changes their speed). With
+--third REPORT, the cases of a third report (run at yet other frames)
+against the straight line through the first two at their frame.
 
     compare_reports.py validation/study/report_full_frame075 validation/study/report_full_lab \
         --labels "frame 0.75" laboratory --frames
@@ -71,6 +73,31 @@ def co_moving_frames(first, second):
     return lines
 
 
+def interpolated_in_frame(first, second, third):
+    """Markdown lines: for each case of `third` also in `first` and `second`
+    (run at other frames), its <|y_r|> and mean disk speed u_p against their
+    straight-line interpolation between the two other runs at its frame: if
+    the frame acts through a lateral force linear in the crossing speed, and
+    the response is linear too, the two agree."""
+    keys = (("mean_abs_yr", "<\\|y_r\\|>", 3), ("vx_mean_over_umax0", "u_p / U_max,0", 2))
+    lines = ["| phi | Re_0 | d | frame | " + " | ".join(f"{label} measured | interpolated" for _, label, _ in keys)
+             + " |", "|---|---|---|---|" + "---|---|" * len(keys)]
+    for name, row in third.items():
+        a, b = first.get(name), second.get(name)
+        if not a or not b or any(key not in r for key, _, _ in keys for r in (a, b, row)):
+            continue
+        fa, fb, f = float(a["frame"]), float(b["frame"]), float(row["frame"])
+        if fa == fb:
+            continue
+        t = (f - fa) / (fb - fa)
+        cells = []
+        for key, _, digits in keys:
+            va, vb = float(a[key]), float(b[key])
+            cells.append(f"{float(row[key]):.{digits}f} | {va + t * (vb - va):.{digits}f}")
+        lines.append(f"| {100 * float(row['phi']):g} % | {row['re0']} | {row['d']} | {f:g} | " + " | ".join(cells) + " |")
+    return lines
+
+
 def row_label(cases):
     """'F = x' for a report whose cases all ran at one frame x."""
     frames = {row.get("frame", "?") for row in cases.values()}
@@ -83,12 +110,17 @@ def main():
     ap.add_argument("second", help="report folder to compare with")
     ap.add_argument("--labels", nargs=2, default=("first", "second"), metavar=("FIRST", "SECOND"))
     ap.add_argument("--frames", action="store_true", help="also the co-moving frame per case (see above)")
+    ap.add_argument("--third", metavar="REPORT", help="a report of the same cases at other frames: its "
+                    "<|y_r|> and u_p against the straight line through the first two")
     args = ap.parse_args()
     first, second = read_cases(args.first), read_cases(args.second)
     print("\n".join(comparison(first, second, args.labels)))
     if args.frames:
         print("\nFrame F [U_max,0] at which the disks' mean speed equals the lattice's:\n")
         print("\n".join(co_moving_frames(first, second)))
+    if args.third:
+        print(f"\n{args.third} against the straight line through the two reports' runs at its frames:\n")
+        print("\n".join(interpolated_in_frame(first, second, read_cases(args.third))))
 
 
 if __name__ == "__main__":

@@ -2,13 +2,14 @@
 first appears once, the second's values sit beside it (blank where it has
 no such case), and the difference ranges per Re_0 are second minus first;
 the co-moving frame of a case whose disks move at 0.3 U_max on a lattice at
-0.75 and at 0.15 on one at rest is 0.1875 (u(F) = 0.15 + 0.2 F = F)."""
+0.75 and at 0.15 on one at rest is 0.1875 (u(F) = 0.15 + 0.2 F = F), and
+a third run at 0.25 is set beside that straight line (u = 0.2 there)."""
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study_check import check, exit_status  # noqa: E402
-from compare_reports import co_moving_frames, comparison  # noqa: E402
+from compare_reports import co_moving_frames, comparison, interpolated_in_frame  # noqa: E402
 
 
 def row(name, phi, re0, pf, yr):
@@ -31,4 +32,10 @@ check("co-moving frame 0.1875 from speeds 0.3 at F = 0.75 and 0.15 at F = 0",
       any(line.startswith("| 5 % | 0.19 (0.30 / 0.15) |") for line in frames))
 check("no frame for a case run twice at the same frame",
       len(co_moving_frames(moving, {"a": dict(moving["a"])})) == 2)
+for r, yr in ((moving, "0.5"), (resting, "0.4")):
+    r["a"]["mean_abs_yr"] = yr
+third = {"a": dict(moving["a"], frame="0.25", mean_abs_yr="0.44", vx_mean_over_umax0="0.2")}
+lines = interpolated_in_frame(moving, resting, third)
+check("a third run at frame 0.25 beside the straight line: <|y_r|> 0.4333, u_p 0.2",
+      "| 5 % | 4 | 12 | 0.25 | 0.440 | 0.433 | 0.20 | 0.20 |" in lines)
 sys.exit(exit_status())
