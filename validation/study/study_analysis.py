@@ -174,7 +174,26 @@ def fit_focusing(results):
     for k, v, e in zip("mnabc", p, err):
         out[k], out[k + "_err"] = float(v), float(e)
     out["rms_residual"] = float(np.sqrt(np.mean((pf_model(x, *p) - y) ** 2)))
+    out.update(fit_exponents_with_paper_shape(x, y, sigma))
     return out
+
+
+def fit_exponents_with_paper_shape(x, y, sigma):
+    """The focusing number's exponents m, n with the law's shape a, b, c held
+    at the paper's (Eq. 30), and the RMS misfit of the paper's own five
+    parameters: what the data say about F_c when five free parameters are
+    more than they can fix."""
+    shape = (PAPER["a"], PAPER["b"], PAPER["c"])
+    out = {"paper_rms_residual": float(np.sqrt(np.mean((pf_model(x, PAPER["m"], PAPER["n"], *shape) - y) ** 2)))}
+    try:
+        p, cov = curve_fit(lambda x, m, n: pf_model(x, m, n, *shape), x, y, p0=[PAPER["m"], PAPER["n"]],
+                           sigma=sigma, bounds=([0.0, 0.1], [3.0, 6.0]), maxfev=20000)
+    except (RuntimeError, ValueError) as e:
+        return dict(out, shape_fixed_status=f"fit failed: {e}")
+    err = np.sqrt(np.diag(cov)) if np.all(np.isfinite(cov)) else np.full(2, np.nan)
+    return dict(out, shape_fixed_status="fitted", shape_fixed_m=float(p[0]), shape_fixed_m_err=float(err[0]),
+                shape_fixed_n=float(p[1]), shape_fixed_n_err=float(err[1]),
+                shape_fixed_rms_residual=float(np.sqrt(np.mean((pf_model(x, *p, *shape) - y) ** 2))))
 
 
 def plot_all(results, fit, out):
@@ -400,7 +419,18 @@ def write_report(preset, results, missing, fit, out, snapshots=()):
             f.write("| parameter | this study | paper |\n|---|---|---|\n")
             for k in "mnabc":
                 f.write(f"| {k} | {fit[k]:.3g} ± {fit[k + '_err']:.2g} | {PAPER[k]} |\n")
-            f.write(f"\nRMS residual of the fit: {fit['rms_residual']:.3f} in P_f.\n")
+            f.write(f"\nRMS residual of the fit: {fit['rms_residual']:.3f} in P_f. The paper's five parameters "
+                    f"miss these cases by {fit['paper_rms_residual']:.3f} RMS.\n")
+            if fit.get("shape_fixed_status") == "fitted":
+                f.write(f"\nWith the law's shape held at the paper's (a = {PAPER['a']}, b = {PAPER['b']}, "
+                        f"c = {PAPER['c']}): m = {fit['shape_fixed_m']:.3g} ± {fit['shape_fixed_m_err']:.2g}, "
+                        f"n = {fit['shape_fixed_n']:.3g} ± {fit['shape_fixed_n_err']:.2g} (paper: {PAPER['m']}, "
+                        f"{PAPER['n']}), RMS residual {fit['shape_fixed_rms_residual']:.3f}.\n")
+            else:
+                f.write(f"\nWith the law's shape held at the paper's: {fit.get('shape_fixed_status')}\n")
+            below = sum(r["pf"] < 1.0 - PAPER["a"] for r in results)
+            f.write(f"\nEq. 30 gives P_f between 1 - a and 1 for every F_c; with the paper's a = {PAPER['a']}, "
+                    f"{below} of the {len(results)} cases lie below {1.0 - PAPER['a']:g}, where no F_c reaches.\n")
         else:
             f.write(f"{fit.get('status')}\n")
         f.write("\n## The paper's statements on P_f (Sec. 3)\n\n"
