@@ -87,7 +87,7 @@ def interpolated_in_frame(first, second, third):
         if not a or not b or any(key not in r for key, _, _ in keys for r in (a, b, row)):
             continue
         fa, fb, f = float(a["frame"]), float(b["frame"]), float(row["frame"])
-        if fa == fb:
+        if fa == fb or f in (fa, fb):  # no line, or the third run repeats one of its ends
             continue
         t = (f - fa) / (fb - fa)
         cells = []
