@@ -1,7 +1,9 @@
 """Collects the cases' result.json files into report.md; exit 1 on any FAIL.
 
 A case listed in `expected` whose result.json is missing (its script
-crashed) counts as FAIL.
+crashed) counts as FAIL. A file provenance.md in the report folder (which
+runs were made at which commit, when the cases were not all run in one
+pass) is put under the header.
 """
 import json
 import os
@@ -31,7 +33,11 @@ def main(out, mode, expected, wall):
          "times below are those measured when each run ran)." % (
              mode, time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), platform.node() or "?",
              commit, wall), "",
-         "| case | result | checks passed | lbdem run time [s] |", "|---|---|---|---|"]
+         ]
+    provenance = os.path.join(out, "provenance.md")
+    if os.path.exists(provenance):
+        L += [open(provenance).read().strip(), ""]
+    L += ["| case | result | checks passed | lbdem run time [s] |", "|---|---|---|---|"]
     for c in cases:
         n_ok = sum(ch["passed"] for ch in c["checks"])
         L.append("| %s | **%s** | %d / %d | %.0f |" % (c["title"], "PASS" if c["passed"] else "FAIL",
