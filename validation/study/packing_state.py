@@ -4,8 +4,6 @@ streamwise velocities spread. A jammed plug has many such pairs and moves
 almost as one body (small spread), at a speed of its own that may be far
 from the lattice frame's (validation/study/README.md, phi = 50 %)."""
 import argparse
-import os
-import sys
 
 import numpy as np
 
@@ -26,28 +24,28 @@ def close_pairs(x, y, radius, length, gap):
 
 
 def plug_state(atoms, length, gap, u_ref):
-    """{'close_pairs', 'vx_mean', 'vx_spread', 'vx_max'} of one dump's
-    particles (SI columns x y vx radius); velocities in units of u_ref."""
+    """{'contacts', 'close_pairs', 'vx_mean', 'vx_spread', 'vx_max'} of one
+    dump's particles (SI columns x y vx radius): pairs overlapping (in
+    contact in the DEM) and closer than `gap`, velocities in units of u_ref."""
+    gaps = surface_gaps(atoms["x"], atoms["y"], atoms["radius"], length)
     vx = np.asarray(atoms["vx"], float) / u_ref
-    return {"close_pairs": close_pairs(atoms["x"], atoms["y"], atoms["radius"], length, gap),
+    return {"contacts": int(np.count_nonzero(gaps < 0.0)), "close_pairs": int(np.count_nonzero(gaps < gap)),
             "vx_mean": float(vx.mean()), "vx_spread": float(vx.std()), "vx_max": float(vx.max())}
 
 
 def main():
-    """Prints the state of one dense-channel dump (500 x 100 cells of 4e-5 m, nu = 1e-6)."""
+    """Prints the state of one dense-channel dump (the study's channel, fluid and lattice)."""
     ap = argparse.ArgumentParser(description="Jamming state of a dense-channel dump")
     ap.add_argument("dump", help="a particles.STEP.dump of examples/dense_channel")
     ap.add_argument("--re0", type=float, required=True, help="the case's Re_0 (for U_max,0 = 1.5 Re_0 nu / D)")
     ap.add_argument("--gap", type=float, default=0.1, help="closeness, in cells (default 0.1)")
     args = ap.parse_args()
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples",
-                                    "dense_channel"))
-    from dense_snapshot import read_dump
-    dx, height, length, nu = 4e-5, 100, 500, 1e-6
+    from study_analysis import D_CELLS, DX, L_CELLS, NU, read_dump  # the study's channel and dump reader
     step, atoms = read_dump(args.dump)
-    s = plug_state(atoms, length * dx, args.gap * dx, 1.5 * args.re0 * nu / (height * dx))
-    print(f"DEM step {step}: {len(atoms['x'])} disks, {s['close_pairs']} pairs closer than {args.gap:g} cells; "
-          f"u_x / U_max,0 mean {s['vx_mean']:.3f}, spread {s['vx_spread']:.3f}, fastest {s['vx_max']:.3f}")
+    s = plug_state(atoms, L_CELLS * DX, args.gap * DX, 1.5 * args.re0 * NU / (D_CELLS * DX))
+    print(f"DEM step {step}: {len(atoms['x'])} disks, {s['contacts']} pairs in contact, {s['close_pairs']} "
+          f"closer than {args.gap:g} cells; u_x / U_max,0 mean {s['vx_mean']:.3f}, spread {s['vx_spread']:.3f}, "
+          f"fastest {s['vx_max']:.3f}")
 
 
 if __name__ == "__main__":

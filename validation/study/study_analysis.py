@@ -39,7 +39,7 @@ TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(TOP, "examples", "dense_channel"))
 from dense_snapshot import draw_snapshot, dumps_of, last_fields, read_dump  # noqa: E402
-from packing_state import close_pairs, plug_state  # noqa: E402
+from packing_state import plug_state  # noqa: E402
 from run_study import cases_of, first_error, load_preset  # noqa: E402
 from volume_fraction import area_fraction_profile  # noqa: E402
 
@@ -110,9 +110,7 @@ def analyse_case(folder, case):
               + "; ".join(changed))
     # How jammed the last dump is: disks in contact (overlapping in the DEM),
     # pairs nearly so, and the streamwise speed of the disks against U_max,0.
-    final = frames[-1]
-    plug = plug_state(final, L_CELLS * DX, CLOSE_GAP * DX, 1.5 * case["re0"] * NU / D)
-    plug["contacts"] = close_pairs(final["x"], final["y"], final["radius"], L_CELLS * DX, 0.0)
+    plug = plug_state(frames[-1], L_CELLS * DX, CLOSE_GAP * DX, 1.5 * case["re0"] * NU / D)
     return dict(case, **ran, **plug, t=t, yr=yr_mean, pf_t=pf, pf=pf[last].mean(), pf_err=pf[last].std(),
                 yr_end=yr_mean[last].mean(), drift=slope,
                 steady=abs(slope) < DRIFT_LIMIT and t[-1] - t[len(t) // 2] >= MIN_WINDOW,

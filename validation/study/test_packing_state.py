@@ -28,7 +28,9 @@ check("an overlap counts as close (negative gap)",
 check("a diagonal pair: gap sqrt(3^2 + 4^2) - 2 = 3",
       abs(surface_gaps([0.0, 3.0], [0.0, 4.0], [1.0, 1.0], L)[0] - 3.0) < 1e-12)
 state = plug_state({"x": x, "y": y, "radius": r, "vx": np.full(n, 0.4)}, L, 0.6, 2.0)
-check("a rigid row at 0.4 moves at 0.2 u_ref with no spread",
-      state["close_pairs"] == 10 and abs(state["vx_mean"] - 0.2) < 1e-12 and state["vx_spread"] < 1e-12
+check("a rigid row at 0.4 moves at 0.2 u_ref with no spread (ten close pairs, none in contact)",
+      state["close_pairs"] == 10 and state["contacts"] == 0 and abs(state["vx_mean"] - 0.2) < 1e-12 and state["vx_spread"] < 1e-12
       and abs(state["vx_max"] - 0.2) < 1e-12)
+touching = plug_state({"x": [0.0, 1.9, 5.0], "y": [0.0] * 3, "radius": [1.0] * 3, "vx": [1.0] * 3}, L, 0.5, 1.0)
+check("an overlapping pair counts as a contact and as close", touching["contacts"] == 1 and touching["close_pairs"] == 1)
 sys.exit(exit_status())
