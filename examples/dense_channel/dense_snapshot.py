@@ -35,22 +35,29 @@ def last_fields(run_dir):
     return files[-1] if files else None
 
 
-def draw_snapshot(ax, atoms, umax, height, fields_path=None, length=None, colorbar_axes=None):
-    """Draws u_x / umax of fields_path (if given) and the particles of
-    `atoms` on ax, lengths in mm; a particle across the periodic x faces is
-    drawn on both sides. The channel's length is the field's, or `length`
-    without one. Returns the fluid's LBM step (None without fields)."""
+def read_ux(fields_path):
+    """(u_x (ny, nx) [m/s], cell size [m], LBM step) of a fluid field file."""
+    with h5py.File(fields_path, "r") as h:
+        vel = h["velocity_si"][()] if "velocity_si" in h else h["velocity"][()]
+        return vel[0, :, :, 0], float(h.attrs["dx"]), int(h.attrs["step"])
+
+
+def draw_snapshot(ax, atoms, umax, height, fields_path=None, length=None, colorbar_axes=None, field=None):
+    """Draws u_x / umax of fields_path (if given) or `field` (a pair: u_x /
+    umax on a grid (ny, nx), its cell size [m]) and the particles of `atoms`
+    on ax, lengths in mm; a particle across the periodic x faces is drawn on
+    both sides. The channel's length is the field's, or `length` without
+    one. Returns the fluid's LBM step (None without a fields file)."""
     mm = 1e3
     step = None
     if fields_path:
-        with h5py.File(fields_path, "r") as h:
-            vel = h["velocity_si"][()] if "velocity_si" in h else h["velocity"][()]
-            dx = float(h.attrs["dx"])
-            step = int(h.attrs["step"])
-        ux = vel[0, :, :, 0]
-        ny, nx = ux.shape
+        ux, dx, step = read_ux(fields_path)
+        field = (ux / umax, dx)
+    if field is not None:
+        ux_over_umax, dx = np.asarray(field[0]), field[1]
+        ny, nx = ux_over_umax.shape
         length = nx * dx
-        im = ax.imshow(ux / umax, origin="lower", extent=[0, nx * dx * mm, 0, ny * dx * mm],
+        im = ax.imshow(ux_over_umax, origin="lower", extent=[0, nx * dx * mm, 0, ny * dx * mm],
                        cmap="viridis", vmin=0, vmax=1, aspect="equal")
         if colorbar_axes is not None:
             ax.figure.colorbar(im, cax=colorbar_axes, label="$u_x / U_{max,0}$")

@@ -12,7 +12,11 @@ A preset (presets/NAME.toml) lists phi, Re_0, d, seeds and the LBM steps per
 case. Every case runs examples/dense_channel/run_case.sh in its own folder
 results/study/PRESET/CASE/; a finished case leaves done.json there and is
 skipped on the next call, so an interrupted campaign resumes where it
-stopped; an interrupted case continues from its last restart pair (LIGGGHTS
+stopped. The analysis writes each finished case's record (case_record.py)
+to results/study/PRESET/records/; copied to validation/study/
+report_PRESET/records/ with the report, it stands for the case on any
+machine: the runner skips the case and the analysis reads its results from
+it (delete the record to run the case again); an interrupted case continues from its last restart pair (LIGGGHTS
 restart file and fluid checkpoint, written every preset `checkpoint_every`
 LBM steps, default a twentieth of the case; run_case.sh removes them when
 the case ends). A preset's `steady_window` W (LBM steps) and `steady_tol`
@@ -42,6 +46,8 @@ import tomllib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+from case_record import records_dir  # noqa: E402
 RUN_CASE = os.path.join(TOP, "examples", "dense_channel", "run_case.sh")
 WALL_FILE = "wall_seconds.txt"
 FAILED_FILE = "failed.json"
@@ -152,7 +158,10 @@ def case_dir(preset, case):
 
 
 def is_done(preset, case):
-    return os.path.exists(os.path.join(case_dir(preset, case), "done.json"))
+    """Whether the case has finished here (its done.json) or elsewhere (its
+    record kept with the preset's report, case_record.py)."""
+    return (os.path.exists(os.path.join(case_dir(preset, case), "done.json"))
+            or os.path.exists(os.path.join(records_dir(TOP, preset["name"]), case["name"] + ".json")))
 
 
 def has_failed(preset, case):

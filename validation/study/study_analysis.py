@@ -26,6 +26,7 @@ import json
 import math
 import os
 import re
+import shutil
 import sys
 
 import matplotlib
@@ -38,7 +39,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(TOP, "examples", "dense_channel"))
-from dense_snapshot import draw_snapshot, dumps_of, last_fields, read_dump  # noqa: E402
+from case_record import load_record, make_record, records_dir, save_record  # noqa: E402
+from dense_snapshot import draw_snapshot, dumps_of, last_fields, read_dump, read_ux  # noqa: E402
 from packing_state import plug_state  # noqa: E402
 from run_study import cases_of, first_error, load_preset  # noqa: E402
 from volume_fraction import area_fraction_profile  # noqa: E402
@@ -119,6 +121,24 @@ def analyse_case(folder, case):
                 steady_stop=done.get("steady_stop"))
 
 
+def record_of_run(folder, case, records):
+    """Analyses a finished case's run folder and saves its record (case_record.py)
+    in `records`; returns the record as the analysis reads it, or None if the
+    run left too few dumps. Fresh and archived cases go through the same
+    record, so the report draws both alike."""
+    r = analyse_case(folder, case)
+    if r is None:
+        return None
+    step, atoms = read_dump(dumps_of(folder)[-1])
+    fields, ux_over_umax, cell = last_fields(folder), None, None
+    if fields:
+        ux, cell, _ = read_ux(fields)
+        ux_over_umax = ux / (1.5 * case["re0"] * NU / (D_CELLS * DX))
+    path = os.path.join(records, case["name"] + ".json")
+    save_record(path, make_record(r, atoms, step // LAMBDA, ux_over_umax, cell))
+    return load_record(path)
+
+
 LOOP_TIME = re.compile(r"^Loop time of ([0-9.eE+-]+) on", re.M)
 
 
@@ -194,19 +214,30 @@ def fit_exponents_with_paper_shape(x, y, sigma):
                 shape_fixed_rms_residual=float(np.sqrt(np.mean((pf_model(x, *p, *shape) - y) ** 2))))
 
 
+def legend_or_note(ax, fontsize):
+    """The panel's legend, or a note that no case of it kept the curves drawn there."""
+    if ax.get_legend_handles_labels()[1]:
+        ax.legend(fontsize=fontsize)
+    else:
+        ax.text(0.5, 0.5, "no case with a time series", ha="center", va="center", transform=ax.transAxes,
+                color="gray")
+
+
 def plot_all(results, fit, out):
+    """Fig. 7-10; Fig. 7 and 8 leave out the cases whose record has no time series."""
+    with_series = [r for r in results if r.get("series")]
     re0s = sorted({r["re0"] for r in results})
     ds = sorted({r["d"] for r in results})
     # Fig. 7: <|y_r|>(t) at Re_0 = 40 (or the middle Re_0), per phi
     ref = 40 if 40 in re0s else re0s[len(re0s) // 2]
     fig, axes = plt.subplots(1, len(ds), figsize=(5.5 * len(ds), 4), squeeze=False)
     for ax, d in zip(axes[0], ds):
-        for r in sorted((r for r in results if r["re0"] == ref and r["d"] == d), key=lambda r: r["phi"]):
+        for r in sorted((r for r in with_series if r["re0"] == ref and r["d"] == d), key=lambda r: r["phi"]):
             ax.plot(r["t"], r["yr"], label=f"phi = {r['phi']:.2f}")
         ax.set_xlabel("LBM step")
         ax.set_ylabel(r"$\langle |y_r| \rangle$")
         ax.set_title(f"Re_0 = {ref}, D/d = {D_CELLS / d:.1f}")
-        ax.legend(fontsize=8)
+        legend_or_note(ax, 8)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig7_yr.png"), dpi=110)
     # Fig. 8: area-fraction profiles, one panel per Re_0 (largest d)
@@ -214,12 +245,12 @@ def plot_all(results, fit, out):
     centres = np.linspace(-1, 1, 21)
     centres = 0.5 * (centres[1:] + centres[:-1])
     for ax, re0 in zip(axes[0], re0s):
-        for r in sorted((r for r in results if r["re0"] == re0 and r["d"] == ds[-1]), key=lambda r: r["phi"]):
+        for r in sorted((r for r in with_series if r["re0"] == re0 and r["d"] == ds[-1]), key=lambda r: r["phi"]):
             ax.plot(centres, r["profile"], "-o", ms=3, label=f"phi = {r['phi']:.2f}")
         ax.set_xlabel("$y_r$")
         ax.set_ylabel("local area fraction")
         ax.set_title(f"Re_0 = {re0}, D/d = {D_CELLS / ds[-1]:.1f}")
-        ax.legend(fontsize=7)
+        legend_or_note(ax, 7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig8_profiles.png"), dpi=110)
     # Fig. 9: P_f against phi, per Re_0 and d, with the paper's fit
@@ -259,19 +290,19 @@ def plot_all(results, fit, out):
     fig.savefig(os.path.join(out, "fig10_fc.png"), dpi=110)
 
 
-def plot_snapshots(preset, out):
+def plot_snapshots(preset, results, out):
     """Fig. 5-6: the last state of every case of the preset, particles over
-    u_x / U_max,0, a grid of phi (rows) against Re_0 (columns) per d; cases
-    not run yet are left empty, a d without any is left out. Returns the
+    u_x / U_max,0 (from the cases' records), a grid of phi (rows) against
+    Re_0 (columns) per d; cases not run yet, or whose record keeps no last
+    state, are marked so, a d without any case is left out. Returns the
     files written."""
     written = []
     D, L = D_CELLS * DX, L_CELLS * DX
     phis, re0s = sorted(preset["phi"]), sorted(preset["re0"])
-    # The first seed's case of each (phi, Re_0, d), named as the runner names it.
-    name_of = {(c["phi"], c["re0"], c["d"]): c["name"] for c in cases_of(preset) if c["seed"] == preset["seeds"][0]}
+    # The first seed's case of each (phi, Re_0, d).
+    by_key = {(r["phi"], r["re0"], r["d"]): r for r in results if r["seed"] == preset["seeds"][0]}
     for d in sorted(preset["d"], reverse=True):
-        names = [name_of[(phi, re0, d)] for phi in phis for re0 in re0s]
-        if not any(os.path.exists(os.path.join(out, n, "done.json")) for n in names):
+        if not any(key[2] == d for key in by_key):
             continue  # no case of this d has run: no figure
         fig, axes = plt.subplots(len(phis), len(re0s), figsize=(4.2 * len(re0s), 1.15 * len(phis) + 0.9),
                                  squeeze=False)
@@ -280,15 +311,17 @@ def plot_snapshots(preset, out):
                 ax = axes[i][j]
                 ax.set_xticks([])
                 ax.set_yticks([])
-                folder = os.path.join(out, name_of[(phi, re0, d)])
-                dumps = dumps_of(folder)
-                if not os.path.exists(os.path.join(folder, "done.json")) or not dumps:
-                    ax.text(0.5, 0.5, "not run", ha="center", va="center", transform=ax.transAxes, color="gray")
+                r = by_key.get((phi, re0, d))
+                if r is None or "snapshot" not in r:
+                    ax.text(0.5, 0.5, "not run" if r is None else "last state not kept", ha="center",
+                            va="center", transform=ax.transAxes, color="gray")
                     ax.set_title(f"phi = {phi:.2f}, Re_0 = {re0:g}", fontsize=8)
                     continue
-                step, atoms = read_dump(dumps[-1])
-                draw_snapshot(ax, atoms, 1.5 * re0 * NU / D, D, last_fields(folder), length=L)
-                ax.set_title(f"phi = {phi:.2f}, Re_0 = {re0:g}, LBM step {step // LAMBDA}", fontsize=8)
+                snap = r["snapshot"]
+                atoms = {k: np.array(snap[k]) for k in ("x", "y", "radius")}
+                field = (r["field"]["ux_over_umax"], r["field"]["cell"]) if "field" in r else None
+                draw_snapshot(ax, atoms, 1.5 * re0 * NU / D, D, length=L, field=field)
+                ax.set_title(f"phi = {phi:.2f}, Re_0 = {re0:g}, LBM step {snap['step']}", fontsize=8)
         fig.suptitle(f"D/d = {D_CELLS / d:.1f}: particles over $u_x / U_{{max,0}}$ (0 dark - 1 bright), "
                      "the last state of each case", fontsize=10)
         fig.tight_layout()
@@ -395,13 +428,19 @@ def write_report(preset, results, missing, fit, out, snapshots=()):
                 f"drifts by less than {DRIFT_LIMIT} per 1e5 LBM steps over the second half of the run, "
                 f"and that half spans at least {MIN_WINDOW} LBM steps: "
                 f"{sum(r['steady'] for r in results)} of {len(results)} are.\n\n")
+        kept = [r for r in results if not r.get("series")]
+        for source in dict.fromkeys(r["source"] for r in kept):
+            names = [r["name"] for r in kept if r["source"] == source]
+            f.write(f"Marked †: {len(names)} cases whose record keeps their results but no time series, profile "
+                    f"or last state ({source}); they are in the tables, Fig. 9-10 and the fit, not in Fig. 5, 7 "
+                    f"and 8: {', '.join(names)}.\n\n")
         f.write(f"Contacts: pairs of disks overlapping in the last dump; close: nearer than {CLOSE_GAP} cells; "
                 f"u_p: the disks' mean streamwise velocity and its spread there, over U_max,0 "
                 f"(a jammed plug: many contacts, a small spread).\n\n")
         f.write("| case | frame [U_max] | particles | LBM steps | P_f | P_f (paper's Eq. 29-30) | <\\|y_r\\|> | drift / 1e5 | steady | contacts / close | u_p / U_max,0 | wall [s] |\n")
         f.write("|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in results:
-            f.write(f"| {r['name']} | {frame_of(r):g} | {r['particles']} | {stop_of(r)} | {r['pf']:.3f} ± {r['pf_err']:.3f} | "
+            f.write(f"| {r['name']}{'' if r.get('series') else ' †'} | {frame_of(r):g} | {r['particles']} | {stop_of(r)} | {r['pf']:.3f} ± {r['pf_err']:.3f} | "
                     f"{paper_pf(r):.3f} | {r['yr_end']:.3f} | {r['drift']:+.3f} | {'yes' if r['steady'] else 'no'} | "
                     f"{r['contacts']} / {r['close_pairs']} | {r['vx_mean']:.2f} ± {r['vx_spread']:.2f} | "
                     f"{'>= ' if r.get('wall_lower_bound') else ''}{r['wall']:.0f} |\n")
@@ -447,17 +486,25 @@ def main():
     a = ap.parse_args()
     preset = load_preset(a.preset)
     out = os.path.join(TOP, "results", "study", preset["name"])
-    os.makedirs(out, exist_ok=True)
+    os.makedirs(os.path.join(out, "records"), exist_ok=True)
+    records, archive = os.path.join(out, "records"), records_dir(TOP, preset["name"])
     results, missing = [], []
     for case in cases_of(preset):
         folder = os.path.join(out, case["name"])
-        r = analyse_case(folder, case) if os.path.exists(os.path.join(folder, "done.json")) else None
+        archived = os.path.join(archive, case["name"] + ".json")
+        if os.path.exists(os.path.join(folder, "done.json")):
+            r = record_of_run(folder, case, records)  # a run here: analysed afresh
+        elif os.path.exists(archived):
+            r = load_record(archived)  # run elsewhere: its record, kept with the report
+            shutil.copy(archived, records)
+        else:
+            r = None
         (results.append(r) if r else missing.append(case["name"] + failure_of(folder)))
     if not results:
         raise SystemExit("study_analysis.py: no finished case to analyse")
     fit = fit_focusing(results)
     plot_all(results, fit, out)
-    snapshots = plot_snapshots(preset, out)
+    snapshots = plot_snapshots(preset, results, out)
     write_report(preset, results, missing, fit, out, snapshots)
     print(open(os.path.join(out, "report.md")).read())
 

@@ -1,9 +1,13 @@
 """The study pipeline end to end on the smoke preset: runs both cases (or
 skips finished ones), and checks that the analysis wrote its report with one
 row per case, the CSV, the four figures and the snapshots, and that a second call resumes
-(runs nothing)."""
+(runs nothing). Then a case run elsewhere: one case's run folder is moved
+away and its record kept with the report (validation/study/report_smoke/
+records, removed at the end); the runner still counts it done, and the
+analysis gives the same row from the record alone."""
 import csv
 import os
+import shutil
 import subprocess
 import sys
 
@@ -26,4 +30,25 @@ for name, least in (("fig5_snapshots_d12.png", 1000), ("fig7_yr.png", 1000), ("f
     check(f"{name} written", os.path.exists(path) and os.path.getsize(path) > least)
 second = subprocess.run(runner, capture_output=True, text=True)
 check("second call resumes: 2 done, 0 to run", "2 done, 0 to run" in second.stdout)
+
+records = os.path.join(out, "records")
+check("the analysis wrote a record per case", sorted(os.listdir(records)) == sorted(r["case"] + ".json" for r in rows))
+name = rows[0]["case"]
+archive = os.path.join(top, "validation", "study", "report_smoke", "records")
+check("no records kept for the smoke preset before this test", not os.path.exists(archive))
+moved = os.path.join(out, name + ".elsewhere")
+try:
+    os.makedirs(archive)
+    shutil.copy(os.path.join(records, name + ".json"), archive)
+    os.rename(os.path.join(out, name), moved)
+    third = subprocess.run(runner, capture_output=True, text=True)
+    print(third.stdout[-1500:], third.stderr[-1500:])
+    check("a case with a kept record and no run folder is done: 2 done, 0 to run", "2 done, 0 to run" in third.stdout)
+    again = list(csv.DictReader(open(os.path.join(out, "cases.csv"))))
+    check(f"{name} from its record alone: the same row as from its run", again == rows)
+finally:
+    shutil.rmtree(os.path.dirname(archive), ignore_errors=True)
+    if os.path.exists(moved):
+        shutil.rmtree(os.path.join(out, name), ignore_errors=True)
+        os.rename(moved, os.path.join(out, name))
 sys.exit(exit_status())
