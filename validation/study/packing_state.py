@@ -4,8 +4,16 @@ streamwise velocities spread. A jammed plug has many such pairs and moves
 almost as one body (small spread), at a speed of its own that may be far
 from the lattice frame's (validation/study/README.md, phi = 50 %)."""
 import argparse
+import os
+import sys
 
 import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "examples", "dense_channel"))
+from dense_snapshot import read_dump  # noqa: E402
+from study_channel import D_CELLS, DX, L_CELLS, NU  # noqa: E402
 
 
 def surface_gaps(x, y, radius, length):
@@ -41,7 +49,6 @@ def main():
     ap.add_argument("--re0", type=float, required=True, help="the case's Re_0 (for U_max,0 = 1.5 Re_0 nu / D)")
     ap.add_argument("--gap", type=float, default=0.1, help="closeness, in cells (default 0.1)")
     args = ap.parse_args()
-    from study_analysis import D_CELLS, DX, L_CELLS, NU, read_dump  # the study's channel and dump reader
     step, atoms = read_dump(args.dump)
     s = plug_state(atoms, L_CELLS * DX, args.gap * DX, 1.5 * args.re0 * NU / (D_CELLS * DX))
     print(f"DEM step {step}: {len(atoms['x'])} disks, {s['contacts']} pairs in contact, {s['close_pairs']} "

@@ -43,10 +43,9 @@ from case_record import load_record, make_record, records_dir, save_record  # no
 from dense_snapshot import draw_snapshot, dumps_of, last_fields, read_dump, read_ux  # noqa: E402
 from packing_state import plug_state  # noqa: E402
 from run_study import cases_of, first_error, load_preset  # noqa: E402
+from study_channel import D_CELLS, DX, L_CELLS, LAMBDA, NU  # noqa: E402
 from volume_fraction import area_fraction_profile  # noqa: E402
 
-D_CELLS, L_CELLS, DX, LAMBDA = 100, 500, 4e-5, 150
-NU = 1e-6  # Table I [m^2/s]: U_max,0 = 1.5 Re_0 nu / D
 PAPER = {"m": 0.36, "n": 2.33, "a": 0.50, "b": 0.01, "c": 6.51}
 DRIFT_LIMIT = 0.02  # |d<|y_r|>/dt| per 1e5 LBM steps for "steady"
 MIN_WINDOW = 50000  # LBM steps the second half must span to judge it
