@@ -29,12 +29,16 @@ Checks and tolerances:
 Every check runs for two couplings: `standard` (Ladd's exchange on the
 half-way staircase, the paper's method and the fix's default) and
 `galilean, linear` (`exchange galilean particle_boundary linear`), and for
-a third, `galilean, linear, frame 0.75` (the same with the lattice moving
-along the flow at 0.75 U_max, `frame_velocity`), with fewer releases:
+a third, `galilean, linear, frame 0.7` (the same with the lattice moving
+along the flow at 0.7 U_max, `frame_velocity`; up to 1.5e6 LBM steps in
+full mode), with fewer releases:
 y0 = 25 and 45 at Re = 50, and in full mode y0 = 40 at every Re for both
 d; full only, its free-disk equilibria against the zeros of the co-moving
 lift that a3_lift found in the same report folder, within 0.01 (the same
-flow: a free disk settles where its lift vanishes). Quick
+flow: a free disk settles where its lift vanishes), and reported, d = 12,
+Re = 10 at 0.75 U_max, where the disk moves with the lattice and is held
+short of the zero (FRAME below). Every run reports its speed across the
+lattice over the last window. Quick
 mode releases d = 6 disks at Re = 50 from y0 = 25, 40, 45 and 60.
 Full mode also runs, reported and not checked: d = 12 in a 240 x 200
 channel (D/d = 16.7 as d = 6 at D = 100, twice the resolution) at Re = 50;
@@ -78,10 +82,18 @@ def plateau(t, y, Dc, nu):
 # The couplings compared: the paper's (standard exchange on the half-way
 # staircase, the fix's default) and the one that does not pin free disks
 # (Galilean-invariant exchange and transitions on the interpolated surface).
-# The third runs the second with the lattice moving along the flow at 0.75
-# U_max (frame_velocity): a disk near its equilibrium then hardly crosses
-# the lattice, where the laboratory frame's error grows with its speed.
-FRAME = 0.75
+# The third runs the second with the lattice moving along the flow at 0.7
+# U_max (frame_velocity): a disk near its equilibrium (0.74-0.78 U_max)
+# then crosses the lattice at 0.04-0.08 U_max, where the laboratory frame's
+# error grows with its speed. Not at the disk's own speed: a disk that
+# moves with the lattice stays on the same cells, and their sub-cell force
+# can hold it where the lift is weak (d = 12, Re = 10 at 0.75 U_max stops
+# at r/R = 0.477, 0.6 cells short of its lift's zero, while crossing at
+# 1e-4 U_max; at 0.7 and 0.8 it passes there at the same step and moves
+# on; the PINNED variant below keeps that run in the report).
+FRAME = 0.7
+PINNED = (("frame", 0.75),)  # full mode, reported: d = 12, Re = 10 moving with the lattice
+FRAME_MAX_STEPS = 1500000    # full mode: at Re = 10 the approach to the zero takes about 1e6 LBM steps
 COUPLINGS = (("standard", ()), ("galilean, linear", (("exchange", "galilean"), ("boundary", "linear"))),
              ("galilean, linear, frame %g" % FRAME,
               (("exchange", "galilean"), ("boundary", "linear"), ("frame", FRAME))))
@@ -95,6 +107,7 @@ def run_set(a, out, res, coupling, cvars, max_steps):
         runs = [(6, 50, y0, ()) for y0 in (25, 45)]
         if a.mode == "full":
             runs += [(d, Re, 40, ()) for d in (6, 12) for Re in (10, 25, 50, 75, 100)]
+            runs += [(12, 10, 40, PINNED)]
     elif a.mode == "quick":
         runs = [(6, 50, y0, ()) for y0 in (25, 40, 45, 60)]
     else:
@@ -126,12 +139,22 @@ def run_set(a, out, res, coupling, cvars, max_steps):
             continue
         t, y = data[:, 0], data[:, 1]
         conv, rR, drift = plateau(t, y, Dc, nu)
+        crossing = crossing_speed(t, data[:, 2], Re, Dc, nu, float(v.get("frame", 0.0)))
         results[key] = dict(conv=conv, rR=rR, side=np.sign(y[-1] - 0.5), steps=int(t[-1]),
-                            drift=drift, y_end=y[-1], wall=wall)
+                            drift=drift, y_end=y[-1], wall=wall, crossing=crossing)
         traj[key] = (t, y)
-        print("  [%s] d=%d Re=%d y0=%d %s: %s r/R = %.4f after %d steps (drift %.1e)" % (
-            coupling, d, Re, y0, label, "plateau" if conv else "NOT CONVERGED", rR, t[-1], drift))
+        print("  [%s] d=%d Re=%d y0=%d %s: %s r/R = %.4f after %d steps (drift %.1e, crossing the lattice at "
+              "%+.4f U_max)" % (coupling, d, Re, y0, label, "plateau" if conv else "NOT CONVERGED", rR, t[-1],
+                                drift, crossing))
     return results, traj
+
+
+def crossing_speed(t, ux, Re, Dc, nu, frame):
+    """The disk's streamwise speed across the lattice over the last window,
+    in U_max: its speed in the deck's frame (lattice units) less the
+    lattice's (frame U_max). Near 0, the disk stays on the same cells."""
+    umax = 1.5 * Re * nu / Dc
+    return float(np.mean(ux[t >= t[-1] - WINDOW]) / umax - frame)
 
 
 def check_set(a, res, coupling, results, max_steps):
@@ -217,8 +240,9 @@ def main():
     max_steps = 300000 if a.mode == "quick" else 600000
     sets = {}
     for coupling, cvars in COUPLINGS:
-        results, traj = run_set(a, out, res, coupling, cvars, max_steps)
-        check_set(a, res, coupling, results, max_steps)
+        limit = FRAME_MAX_STEPS if dict(cvars).get("frame") and a.mode == "full" else max_steps
+        results, traj = run_set(a, out, res, coupling, cvars, limit)
+        check_set(a, res, coupling, results, limit)
         if dict(cvars).get("frame") and a.mode == "full":
             check_lift_zeros(res, coupling, results, lift_zeros(out))
         sets[coupling] = (results, traj)
@@ -226,12 +250,12 @@ def main():
     with open(os.path.join(out, "a3_equilibria.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["coupling", "d", "Re", "y0", "variant", "converged", "r_over_R", "y_over_D_end", "lbm_steps",
-                    "drift_last_window", "wall_s"])
+                    "drift_last_window", "crossing_over_umax", "wall_s"])
         for coupling, (results, _) in sets.items():
             for k in sorted(results, key=str):
                 r = results[k]
                 w.writerow([coupling, k[0], k[1], k[2], k[3], int(r["conv"]), "%.5f" % r["rR"], "%.5f" % r["y_end"],
-                            r["steps"], "%.2e" % r["drift"], "%.1f" % r["wall"]])
+                            r["steps"], "%.2e" % r["drift"], "%+.5f" % r["crossing"], "%.1f" % r["wall"]])
     with open(os.path.join(out, "a3_trajectories.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["coupling", "d", "Re", "y0", "variant", "lbm_step", "y_over_D"])
@@ -240,13 +264,14 @@ def main():
                 for s_, yy in zip(*traj[k]):
                     w.writerow([coupling, k[0], k[1], k[2], k[3], int(s_), "%.6f" % yy])
     plot(out, res, sets, a.mode)
-    lines = ["| coupling | d | Re | y0 | variant | plateau | r/R | steps | run [s] |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| coupling | d | Re | y0 | variant | plateau | r/R | steps | across the lattice [U_max] | run [s] |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for coupling, (results, _) in sets.items():
         for k in sorted(results, key=str):
             r = results[k]
-            lines.append("| %s | %d | %d | %d | %s | %s | %.4f | %d | %.0f |" % (
-                (coupling,) + k[:3] + (k[3] or "-", "yes" if r["conv"] else "**no**", r["rR"], r["steps"], r["wall"])))
+            lines.append("| %s | %d | %d | %d | %s | %s | %.4f | %d | %+.4f | %.0f |" % (
+                (coupling,) + k[:3] + (k[3] or "-", "yes" if r["conv"] else "**no**", r["rR"], r["steps"],
+                                       r["crossing"], r["wall"])))
     res.note("Re = U_mean D / nu of the particle-free channel (Table I's Re_0 definition; the "
              "A3 text does not define its own). y0 in cells of the 100-cell channel. Couplings: "
              "standard = `exchange standard particle_boundary halfway` (the paper's, the default); "
@@ -254,8 +279,10 @@ def main():
              "lattice moving along the flow at %g U_max (`frame_velocity`). Variants "
              "(reported, not checked): Dc=200 is d = 12 in a 240 x 200 channel, twice the "
              "resolution of d = 6 (same D/d = 16.7, y0 scaled); refill: the other refill method; "
-             "tau=0.6: Mach 0.09 instead of 0.52. Plateau: y/D moved less than %g over each of the last two "
-             "windows of %d LBM steps." % (FRAME, FRAME, EPS, WINDOW))
+             "tau=0.6: Mach 0.09 instead of 0.52; frame=0.75: the lattice at the disk's own speed, where "
+             "it stays on the same cells (FRAME in a3_migration.py). Plateau: y/D moved less than %g over each "
+             "of the last two windows of %d LBM steps. Across the lattice: the disk's streamwise speed less "
+             "the lattice's, over the last window." % (FRAME, FRAME, EPS, WINDOW))
     res.note("\n".join(lines))
     return 0 if res.write() else 1
 
