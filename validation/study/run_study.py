@@ -7,6 +7,7 @@ cases, then its analysis (study_analysis.py).
     run_study.py --preset reduced --analyse      # analysis only
     run_study.py --preset full --order spread    # spread over Re_0 and phi first
     run_study.py --preset full --retry-failed    # run again the cases that failed before
+    run_study.py --preset full --analyse --publish   # and copy the report and records into validation/study/
 
 A preset (presets/NAME.toml) lists phi, Re_0, d, seeds and the LBM steps per
 case. Every case runs examples/dense_channel/run_case.sh in its own folder
@@ -39,6 +40,7 @@ import glob
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -361,6 +363,25 @@ LBDEM_LAUNCH="srun" {sys.executable} {os.path.abspath(__file__)} --preset {prese
     print(f"wrote {path} ({len(cases)} array tasks) and {listing}")
 
 
+PUBLISHED = ("report.md", "cases.csv", "fit.json")
+
+
+def publish(preset):
+    """Copies the analysis's report, CSV, fit, figures and records from
+    results/study/PRESET/ to validation/study/report_PRESET/; a record there
+    that the analysis no longer has (its case not in the preset) is left."""
+    src = os.path.join(TOP, "results", "study", preset["name"])
+    dst = os.path.dirname(records_dir(TOP, preset["name"]))
+    os.makedirs(os.path.join(dst, "records"), exist_ok=True)
+    files = [f for f in os.listdir(src) if f in PUBLISHED or (f.startswith("fig") and f.endswith(".png"))]
+    records = sorted(os.listdir(os.path.join(src, "records")))
+    for f in files:
+        shutil.copy(os.path.join(src, f), dst)
+    for f in records:
+        shutil.copy(os.path.join(src, "records", f), os.path.join(dst, "records"))
+    print(f"published {len(files)} report files and {len(records)} records to {dst}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--preset", required=True, help="presets/NAME.toml, or a path to a .toml file")
@@ -372,6 +393,9 @@ def main():
     ap.add_argument("--analyse", action="store_true", help="only analyse the finished cases")
     ap.add_argument("--retry-failed", action="store_true",
                     help="run again the cases that failed by themselves before (skipped otherwise)")
+    ap.add_argument("--publish", action="store_true",
+                    help="after the analysis, copy the report, its figures and the cases' records to "
+                         "validation/study/report_PRESET/ (what goes into the repository)")
     ap.add_argument("--order", choices=("preset", "spread"), default="preset",
                     help="run cases in the preset's order, or spread over Re_0 and phi first (a "
                          "campaign stopped early still spans both)")
@@ -398,6 +422,8 @@ def main():
     failed = [] if a.analyse else run_local(preset, order, a.jobs, a.every, a.retry_failed)
     analysis = [sys.executable, os.path.join(HERE, "study_analysis.py"), "--preset", a.preset]
     status = subprocess.call(analysis)
+    if a.publish and status == 0:
+        publish(preset)
     if failed:
         print(f"{len(failed)} cases failed: {' '.join(failed)}")
     return 1 if failed or status else 0

@@ -4,7 +4,8 @@ row per case, the CSV, the four figures and the snapshots, and that a second cal
 (runs nothing). Then a case run elsewhere: one case's run folder is moved
 away and its record kept with the report (validation/study/report_smoke/
 records, removed at the end); the runner still counts it done, and the
-analysis gives the same row from the record alone."""
+analysis gives the same row from the record alone; --publish copies the
+report and the records there."""
 import csv
 import os
 import shutil
@@ -46,6 +47,12 @@ try:
     check("a case with a kept record and no run folder is done: 2 done, 0 to run", "2 done, 0 to run" in third.stdout)
     again = list(csv.DictReader(open(os.path.join(out, "cases.csv"))))
     check(f"{name} from its record alone: the same row as from its run", again == rows)
+    published = subprocess.run(runner + ["--analyse", "--publish"], capture_output=True, text=True)
+    report_dir = os.path.dirname(archive)
+    check("--publish copies the report, the CSV, the figures and both records to validation/study/report_smoke",
+          published.returncode == 0 and all(os.path.exists(os.path.join(report_dir, f)) for f in
+                                            ("report.md", "cases.csv", "fit.json", "fig9_pf.png"))
+          and len(os.listdir(archive)) == 2)
 finally:
     shutil.rmtree(os.path.dirname(archive), ignore_errors=True)
     if os.path.exists(moved):
