@@ -38,7 +38,7 @@ endforeach()
 # The main study's pipeline (validation/study): the area-fraction profile
 # against closed forms, the paper's statements on made-up P_f, a case's wall
 # time over interrupted runs, a case's record, the focusing-number fit on
-# made-up P_f, and the campaign runner and analysis end to end.
+# made-up P_f, the report's summary on made-up cases, and the campaign runner and analysis end to end.
 add_test(NAME study_volume_fraction COMMAND /usr/bin/python3 test_volume_fraction.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/validation/study)
 add_test(NAME study_spread_order COMMAND /usr/bin/python3 test_spread_order.py
@@ -60,6 +60,8 @@ add_test(NAME study_case_record COMMAND /usr/bin/python3 test_case_record.py
 add_test(NAME study_focusing_fit COMMAND /usr/bin/python3 test_focusing_fit.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/validation/study)
 add_test(NAME study_case_status COMMAND /usr/bin/python3 test_case_status.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/validation/study)
+add_test(NAME study_summary COMMAND /usr/bin/python3 test_study_summary.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/validation/study)
 if(LBDEM_WITH_LIGGGHTS)
   add_test(NAME study_pipeline COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/study/test_pipeline.py)

@@ -2,9 +2,12 @@
 phi, Re_0, d and seeds with the preset's settings, the [[override]] tables
 that change some cases, and the order a campaign runs them in."""
 import os
+import re
 import tomllib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+DENSE_DECK = os.path.join(os.path.dirname(os.path.dirname(HERE)), "examples", "dense_channel",
+                          "in.dense_channel")
 
 
 def load_preset(name):
@@ -104,3 +107,17 @@ def spread_order(cases):
                 re0 = re0s[(j + k) % len(re0s)]
                 result += [c for c in group if c["phi"] == phi and c["re0"] == re0]
     return result
+
+
+def deck_default(name, deck=DENSE_DECK):
+    """The default of the dense-channel deck's index variable `name` (quotes removed)."""
+    with open(deck) as f:
+        m = re.search(rf'^variable\s+{name}\s+index\s+("([^"]+)"|(\S+))', f.read(), re.M)
+    if not m:
+        raise SystemExit(f"no default 'variable {name} index' in {deck}")
+    return m.group(2) or m.group(3)
+
+
+def deck_default_coupling(deck=DENSE_DECK):
+    """The coupling keywords the dense-channel deck uses when a case names none."""
+    return deck_default("coupling", deck)

@@ -13,7 +13,7 @@ from study_check import check, exit_status  # noqa: E402
 import case_record  # noqa: E402
 import case_state  # noqa: E402
 import study_preset  # noqa: E402
-from study_analysis import write_report  # noqa: E402
+from study_report import write_report  # noqa: E402
 
 # Block averages: u = column index on 10 x 12 cells, blocks of 4: the block
 # means of the columns are 1.5, 5.5, 9.5; the last row of blocks has 2 rows.

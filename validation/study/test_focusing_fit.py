@@ -1,4 +1,4 @@
-"""The focusing-number fit (study_analysis.fit_focusing, Eq. 29-30) on
+"""The focusing-number fit (focusing_fit.fit_focusing, Eq. 29-30) on
 made-up P_f of the full preset's grid: the scale degeneracy that makes n
 held, recovery of the parameters and of the scale-free invariants from
 exact data written out here independently, and a flat P_f (no migration),
@@ -8,7 +8,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study_analysis import PAPER, fit_focusing, pf_model  # noqa: E402
+from focusing_fit import PAPER, fit_focusing, pf_model  # noqa: E402
 from study_check import check, exit_status  # noqa: E402
 
 PHIS, RE0S = (0.01, 0.05, 0.10, 0.20, 0.30, 0.40, 0.50), (4, 20, 40, 100)

@@ -1,4 +1,4 @@
-"""study_analysis.paper_statements on made-up cases: each statement holds
+"""study_report.paper_statements on made-up cases: each statement holds
 for P_f values that follow the paper, fails for values that do not, and says
 "not enough cases" when a group it needs is missing."""
 import os
@@ -6,7 +6,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study_check import check, exit_status  # noqa: E402
-from study_analysis import paper_statements  # noqa: E402
+from study_report import paper_statements  # noqa: E402
 
 def cases(values, d=12):
     return [dict(d=d, re0=re0, phi=phi, pf=pf) for (re0, phi), pf in values.items()]
