@@ -2,7 +2,9 @@
 cases (report.md, "Summary"), so that no summary of the study is copied by
 hand from the tables:
 
-- how the runs ended (stopped steady, ran full length) and their wall time;
+- how the runs ended (stopped steady, ran full length), how far the stopped
+  ones could still have moved by the paper's 1e6 LBM steps, and their wall
+  time;
 - which cases migrate: at phi >= FEW_DISKS_PHI, P_f moved from its
   packing's (P_f at LBM step 0) by more than MIGRATED, outwards or inwards,
   and where the others end;
@@ -12,6 +14,8 @@ hand from the tables:
 """
 
 from study_criteria import FEW_DISKS_PHI, MIGRATED
+
+PAPER_STEPS = 1_000_000  # the paper runs every case this many LBM steps
 
 
 def _span(values, fmt="{:.2f}"):
@@ -50,6 +54,18 @@ def runs_bullet(results, missing):
     if full:
         text += f"; {len(full)} ran their full length ({_span([r['steps_run'] for r in full], '{:.0e}')})" \
             .replace("e+0", "e")
+    if steady:
+        # What stopping early may hide: the drift of the last half carried on to the paper's length,
+        # over the stopped cases the analysis calls steady too; the others are named.
+        ahead = lambda r: abs(r["drift"]) * max(PAPER_STEPS - r["steps_run"], 0) / 1e5
+        calm = [r for r in steady if r["steady"]]
+        if calm:
+            worst = max(calm, key=ahead)
+            text += (f". Carried on to the paper's 1e6 steps at the drift of their last half, the stopped "
+                     f"cases' <|y_r|> would move by at most {ahead(worst):.3f} ({worst['name']})")
+        for r in (r for r in steady if not r["steady"]):
+            text += (f"; {r['name']} stopped steady by the deck's windows but drifts by {r['drift']:+.3f} "
+                     f"per 1e5 LBM steps over its last half, {ahead(r):.3f} by 1e6 at that rate")
     bounds = sum(bool(r.get("wall_lower_bound")) for r in results)
     text += f". Their wall times add up to {'at least ' if bounds else ''}{hours:.1f} h"
     return text + (f" (for {bounds} of them a lower bound)." if bounds else ".")

@@ -11,8 +11,9 @@ from study_criteria import MIGRATED  # noqa: E402
 from study_summary import migration_bullets, few_disks_bullet, paper_bullet, runs_bullet  # noqa: E402
 
 
-def case(phi, re0, pf, pf_start, d=12, steps=300000, steady_stop=True, wall=3600.0, **extra):
+def case(phi, re0, pf, pf_start, d=12, steps=300000, steady_stop=True, wall=3600.0, steady=True, **extra):
     return dict(phi=phi, re0=re0, d=d, pf=pf, pf_start=pf_start, steps_run=steps, steady_stop=steady_stop,
+                steady=steady,
                 wall=wall, particles=4 if phi < 0.05 else 100, **extra)
 
 
@@ -42,13 +43,21 @@ few = " ".join(few_disks_bullet(cases))
 check("few disks one by one", "d = 12 (4 disks): 1.00 at Re_0 = 4, 0.00 at Re_0 = 20" in few)
 check("no few-disk case, no bullet", few_disks_bullet(cases[:3]) == [])
 
-runs = runs_bullet([case(0.1, 20, 0.5, 0.4, wall=1800.0), case(0.1, 40, 0.5, 0.4, steps=500000, wall=1800.0),
-                    case(0.1, 100, 0.5, 0.4, steps=1000000, steady_stop=None, wall=3600.0,
-                         wall_lower_bound=True)], ["phi0.50_Re4_d6_s1"])
+runs = runs_bullet([case(0.1, 20, 0.5, 0.4, wall=1800.0, drift=0.001, name="a"),
+                    case(0.1, 40, 0.5, 0.4, steps=500000, wall=1800.0, drift=-0.003, name="b"),
+                    case(0.1, 100, 0.5, 0.4, steps=1000000, steady_stop=None, wall=3600.0, drift=0.05,
+                         name="c", wall_lower_bound=True)], ["phi0.50_Re4_d6_s1"])
 print(runs)
 check("runs: counts, steps, summed wall time, its lower bound",
       "3 cases analysed (1 not yet run or failed)" in runs and "2 stopped steady at 3e5-5e5" in runs
       and "1 ran their full length (1e6)" in runs and "at least 2.0 h (for 1 of them a lower bound)" in runs)
+check("runs: the stopped cases' drift carried on to 1e6 (0.003 x 5, not 0.001 x 7; the full run not counted)",
+      "would move by at most 0.015 (b)" in runs)
+runs = runs_bullet([case(0.1, 20, 0.5, 0.4, drift=0.001, name="a"),
+                    case(0.1, 40, 0.5, 0.4, drift=0.03, name="b", steady=False)], [])
+check("runs: a stopped case the analysis calls drifting is named apart",
+      "at most 0.007 (a)" in runs and "b stopped steady by the deck's windows but drifts by +0.030" in runs
+      and "0.210 by 1e6" in runs)
 
 rows = [("s1", 6, "", "holds"), ("s2", 6, "", "does not hold"), ("s1", 12, "", "does not hold"),
         ("s2", 12, "", "not enough cases")]
