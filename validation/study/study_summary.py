@@ -61,11 +61,11 @@ def runs_bullet(results, missing):
         calm = [r for r in steady if r["steady"]]
         if calm:
             worst = max(calm, key=ahead)
-            text += (f". Carried on to the paper's 1e6 steps at the drift of their last half, the stopped "
-                     f"cases' <|y_r|> would move by at most {ahead(worst):.3f} ({worst['name']})")
+            text += (f". Carried on to the paper's {PAPER_STEPS:.0e} steps at the drift of their last half, the stopped "
+                     f"cases' <|y_r|> would move by at most {ahead(worst):.3f} ({worst['name']})").replace("e+06", "e6")
         for r in (r for r in steady if not r["steady"]):
             text += (f"; {r['name']} stopped steady by the deck's windows but drifts by {r['drift']:+.3f} "
-                     f"per 1e5 LBM steps over its last half, {ahead(r):.3f} by 1e6 at that rate")
+                     f"per 1e5 LBM steps over its last half, {ahead(r):.3f} by {PAPER_STEPS:.0e} at that rate").replace("e+06", "e6")
     bounds = sum(bool(r.get("wall_lower_bound")) for r in results)
     text += f". Their wall times add up to {'at least ' if bounds else ''}{hours:.1f} h"
     return text + (f" (for {bounds} of them a lower bound)." if bounds else ".")
@@ -78,12 +78,13 @@ def migration_bullets(results):
     outwards = [r for r in known if change(r) > MIGRATED]
     inwards = [r for r in known if change(r) < -MIGRATED]
     still = [r for r in known if abs(change(r)) <= MIGRATED]
-    head = f"At phi >= {100 * FEW_DISKS_PHI:g} % ({len(known)} cases"
-    head += f", and {len(dense) - len(known)} whose record lacks P_f at step 0)" if len(known) < len(dense) else ")"
+    scope = f"At phi >= {100 * FEW_DISKS_PHI:g} %"
+    unknown = len(dense) - len(known)
+    head = f"{scope} ({len(known)} cases" + (f", and {unknown} whose record lacks P_f at step 0)" if unknown else ")")
     bullets = []
     for rs, way in ((outwards, "outwards"), (inwards, "inwards")):
         if rs:
-            bullets.append(f"{head if not bullets else 'At phi >= ' + format(100 * FEW_DISKS_PHI, 'g') + ' %'}, "
+            bullets.append(f"{scope if bullets else head}, "
                            f"{len(rs)} {'migrates' if len(rs) == 1 else 'migrate'} {way} (P_f moves from its "
                            f"packing's by more than {MIGRATED}): at {_where(rs)}. P_f goes from "
                            f"{_span([r['pf_start'] for r in rs])} to {_span([r['pf'] for r in rs])} "
