@@ -1,16 +1,20 @@
-// The decision of the adaptive sub-cycle: can any particle pair, or any
-// particle and a wall, come into contact (or, for a wall, inside the
-// lubrication cut-off) within the coming LBM step? If not, the LBM step's
-// DEM part runs as one step of dt_LBM: nothing stiff acts in it (no Hertz
-// contact, no lubrication damper), so the held hydrodynamic force is
-// integrated as accurately by one step as by lambda. Otherwise it is
-// sub-cycled as usual.
+// The decision of the adaptive sub-cycle: can a Hertz contact start within
+// the coming LBM step, between two particles or a particle and a lattice
+// wall? If not, the LBM step's DEM part runs as one step of dt_LBM: nothing
+// stiff acts in it (the lubrication damper is integrated implicitly and is
+// stable at any step, implicit_lubrication.h), so one step integrates the
+// held hydrodynamic force as well as lambda do. Otherwise it is sub-cycled
+// as usual, so that every contact is resolved by lambda steps per LBM step.
 //
-// A pair is safe when its gap exceeds the distance the two could close at
-// `safety` times their current speeds over the horizon; a wall when the gap
-// exceeds the cut-off plus that distance. Pairs are found through a bucket
-// grid of the particle positions (owned and ghost atoms, so periodic images
-// are pairs like any other), in O(N).
+// Over the horizon T, a gap closes by at most |dv| T + |da| T^2 / 2 for a
+// relative velocity dv and a relative acceleration da held over the step
+// (for a wall, their normal parts); `safety` multiplies that bound, as a
+// margin for how the velocities change within the step. The accelerations
+// are those of the forces that act without a contact: the held fluid
+// force, the drive, buoyancy and gravity. Only the relative motion counts:
+// two particles travelling together at the flow's speed never meet. Pairs
+// are found through a bucket grid of the particle positions (owned and
+// ghost atoms, so periodic images are pairs like any other), in O(N).
 // Pure C++ (SI units), so it is tested without LIGGGHTS.
 #pragma once
 
@@ -22,11 +26,11 @@
 namespace lbdem {
 
 struct MovingDisk {
-  std::array<double, 3> x, v;
+  std::array<double, 3> x, v, a;  // position, velocity, acceleration without contacts
   double radius;
 };
 
 bool contact_possible(const std::vector<MovingDisk>& particles, const std::vector<WallPlane>& walls,
-                      double horizon, double safety, double wall_margin, int dimension);
+                      double horizon, double safety, int dimension);
 
 }  // namespace lbdem

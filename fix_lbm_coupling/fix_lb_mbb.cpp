@@ -341,6 +341,7 @@ void FixLbMbb::init()
   resolve_contact_time();
   check_timestep();
   check_particles();
+  check_force_order();
   if (options_.lub_pairs) request_pair_list();
 }
 

@@ -33,6 +33,7 @@ FixStyle(lb/mbb,FixLbMbb)
 
 #include "channel_flow_estimate.h"
 #include "fix.h"
+#include "implicit_lubrication.h"
 #include "lbm/lubrication.h"
 #include "lbm/particles.h"
 #include "wall_lubrication.h"
@@ -122,10 +123,29 @@ class FixLbMbb : public Fix {
   void collect_link_forces();       // 4: momentum exchange on the links (Ladd 1994)
   void hand_forces_to_dem();        // 5: force and torque held over the sub-cycle
   double held_force_total(int axis) const;
-  void add_lubrication();           // every DEM step: Eq. 21-22 at the walls
-  void add_pair_lubrication();      // lub_pairs: the same between particles
+  // Every DEM step: Eq. 21-22 at the walls and, with lub_pairs, between
+  // particles, implicit (fix_lb_mbb_lubrication.cpp).
+  void add_lubrication();
+  void check_force_order() const;
   void request_pair_list();
   class NeighList *pair_list_ = nullptr;
+  struct LubricationState {  // per owned and ghost atom
+    double w[3] = {0.0, 0.0, 0.0};  // end-of-kick velocity without lubrication [m/s]
+    double rate = 0.0;              // damping rate dt S / m
+  };
+  struct PairDamper {
+    int i, j;
+    lbdem::Damper damper;
+  };
+  std::vector<LubricationState> lub_state_;
+  std::vector<std::array<double, 3>> lub_walls_;  // per owned atom: the walls' K per axis
+  std::vector<PairDamper> lub_pairs_;
+  // What pack_comm sends: ghost motion before an LBM step, the
+  // contact-free acceleration for the adaptive decision after it, or the
+  // lubrication state in a DEM step.
+  enum class CommMode { Motion, Acceleration, Lubrication };
+  std::array<double, 3> contact_free_acceleration(int i) const;  // owned atom i [m/s^2]
+  CommMode comm_mode_ = CommMode::Motion;
   void balance_gravity();           // fluid force opposing the particles' net weight
   void correct_fluid_mass();        // mass_correction: mean fluid density back to rho_0
   double fluid_volume_of(int i) const;  // volume of fluid atom i displaces [m^3]
@@ -180,7 +200,8 @@ class FixLbMbb : public Fix {
   double **hydro_ = nullptr;
   // Per atom: velocity and angular velocity of ghost atoms, copied from
   // their owners just before an LBM step (LIGGGHTS' ghost velocities, if
-  // communicated at all, lag half a step).
+  // communicated at all, lag half a step); with `adaptive`, columns 6-8 the
+  // owner's contact-free acceleration after it.
   double **ghost_motion_ = nullptr;
   std::vector<lbdem::WallPlane> walls_;
   lbm::LubricationLaw lubrication_;

@@ -13,7 +13,7 @@ using namespace LAMMPS_NS;
 void FixLbMbb::grow_arrays(int nmax)
 {
   memory->grow(hydro_, nmax, hydro_columns, "lb/mbb:hydro");
-  memory->grow(ghost_motion_, nmax, 6, "lb/mbb:ghost_motion");
+  memory->grow(ghost_motion_, nmax, 9, "lb/mbb:ghost_motion");
 }
 
 void FixLbMbb::copy_arrays(int i, int j, int)
@@ -42,6 +42,24 @@ int FixLbMbb::pack_comm(int n, int *list, double *buf, int, int *)
   double **v = atom->v, **omega = atom->omega;
   const int nlocal = atom->nlocal;
   int m = 0;
+  if (comm_mode_ == CommMode::Lubrication) {
+    for (int k = 0; k < n; ++k) {
+      const LubricationState &s = lub_state_[std::size_t(list[k])];
+      for (int a = 0; a < 3; ++a) buf[m++] = s.w[a];
+      buf[m++] = s.rate;
+    }
+    return 4;
+  }
+  if (comm_mode_ == CommMode::Acceleration) {
+    for (int k = 0; k < n; ++k) {
+      const int i = list[k];
+      const std::array<double, 3> a = i < nlocal ? contact_free_acceleration(i)
+                                                 : std::array<double, 3>{ghost_motion_[i][6], ghost_motion_[i][7],
+                                                                         ghost_motion_[i][8]};
+      for (int c = 0; c < 3; ++c) buf[m++] = a[std::size_t(c)];
+    }
+    return 3;
+  }
   for (int k = 0; k < n; ++k) {
     const int i = list[k];
     const double *vi = i < nlocal ? v[i] : ghost_motion_[i];
@@ -55,8 +73,17 @@ int FixLbMbb::pack_comm(int n, int *list, double *buf, int, int *)
 void FixLbMbb::unpack_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_mode_ == CommMode::Lubrication) {
+    for (int i = first; i < first + n; ++i) {
+      LubricationState &s = lub_state_[std::size_t(i)];
+      for (int a = 0; a < 3; ++a) s.w[a] = buf[m++];
+      s.rate = buf[m++];
+    }
+    return;
+  }
+  const int columns = comm_mode_ == CommMode::Acceleration ? 3 : 6, offset = comm_mode_ == CommMode::Acceleration ? 6 : 0;
   for (int i = first; i < first + n; ++i)
-    for (int c = 0; c < 6; ++c) ghost_motion_[i][c] = buf[m++];
+    for (int c = 0; c < columns; ++c) ghost_motion_[i][offset + c] = buf[m++];
 }
 
 // Reverse: the newest load of each ghost (columns 6-11), added to its owner.

@@ -23,10 +23,6 @@
 #include "fix_property_global.h"
 #include "force.h"
 #include "adaptive_subcycle.h"
-#include "neigh_list.h"
-#include "neigh_request.h"
-#include "neighbor.h"
-#include "pair_lubrication.h"
 #include "hertz_contact.h"
 #include "modify.h"
 #include "pair.h"
@@ -72,7 +68,7 @@ void FixLbMbb::setup_particle_coupling()
 void FixLbMbb::set_arrays(int i)
 {
   for (int c = 0; c < hydro_columns; ++c) hydro_[i][c] = 0.0;
-  for (int c = 0; c < 6; ++c) ghost_motion_[i][c] = 0.0;
+  for (int c = 0; c < 9; ++c) ghost_motion_[i][c] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -195,25 +191,48 @@ void FixLbMbb::set_timestep(double dt)
   if (force->pair) force->pair->reset_dt();
 }
 
-// Adaptive sub-cycle (adaptive_subcycle.h): positions and velocities of the
-// owned and ghost atoms after this LBM step decide the next one.
+// Adaptive sub-cycle (adaptive_subcycle.h): positions, velocities and
+// contact-free accelerations of the owned and ghost atoms after this LBM
+// step decide the next one.
 void FixLbMbb::choose_next_cycle()
 {
+  comm_mode_ = CommMode::Acceleration;
+  comm->forward_comm_fix(this);  // ghost_motion_[6..8] <- the owners' new acceleration
+  comm_mode_ = CommMode::Motion;
   std::vector<lbdem::MovingDisk> disks;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double *v = i < nlocal ? atom->v[i] : ghost_motion_[i];
-    disks.push_back({{atom->x[i][0], atom->x[i][1], atom->x[i][2]}, {v[0], v[1], v[2]}, atom->radius[i]});
+    const std::array<double, 3> a =
+        i < nlocal ? contact_free_acceleration(i)
+                   : std::array<double, 3>{ghost_motion_[i][6], ghost_motion_[i][7], ghost_motion_[i][8]};
+    disks.push_back({{atom->x[i][0], atom->x[i][1], atom->x[i][2]}, {v[0], v[1], v[2]}, a, atom->radius[i]});
   }
-  // Twice the current speeds over one LBM step: a margin for accelerations.
-  const double wall_margin = options_.lubrication ? lubrication_.cutoff : 0.0;
-  int risky = lbdem::contact_possible(disks, walls_, units_->dt(), 2.0, wall_margin, geometry_.dimension) ? 1 : 0;
+  // Twice the bound of the gap's closing over one LBM step: a margin for
+  // how the velocities change within it.
+  int risky = lbdem::contact_possible(disks, walls_, units_->dt(), 2.0, geometry_.dimension) ? 1 : 0;
   MPI_Allreduce(MPI_IN_PLACE, &risky, 1, MPI_INT, MPI_MAX, world);
   const int steps = risky ? options_.subcycle : 1;
   if (steps != cycle_steps_) set_timestep(units_->dt() / steps);
   cycle_steps_ = steps;
   (risky ? cycles_subcycled_ : cycles_single_)++;
+}
+
+// What accelerates owned atom i in the coming LBM step besides contacts and
+// lubrication: the held fluid load, the drive on its volume, buoyancy and
+// the gravity the fix knows (post_force adds the first three).
+std::array<double, 3> FixLbMbb::contact_free_acceleration(int i) const
+{
+  const double m = atom->rmass[i], volume = fluid_volume_of(i);
+  std::array<double, 3> a{0.0, 0.0, 0.0};
+  for (int c = 0; c < 3; ++c) {
+    double f = hydro_[i][c] - options_.rho * volume * balanced_gravity_[std::size_t(c)];
+    if (options_.drive != lbdem::LbMbbOptions::Drive::None && c < geometry_.dimension)
+      f += options_.force[std::size_t(c)] * volume;
+    a[std::size_t(c)] = f / m + options_.gravity[std::size_t(c)];
+  }
+  return a;
 }
 
 /* ----------------------------------------------------------------------
@@ -350,10 +369,6 @@ void FixLbMbb::post_force(int)
       torque[i][a] += hydro_[i][3 + a];
     }
   }
-  lubrication_meter_.start();
-  if (options_.lubrication && !walls_.empty()) add_lubrication();
-  if (options_.lub_pairs && pair_list_) add_pair_lubrication();
-  lubrication_meter_.stop(0);
   if (options_.drive != lbdem::LbMbbOptions::Drive::None) {
     // The body force stands for a driving pressure gradient, -grad p = G,
     // which pushes on the particles' volume as well: F = G V. The lattice's
@@ -373,48 +388,11 @@ void FixLbMbb::post_force(int)
       for (int a = 0; a < 3; ++a) f[i][a] -= displaced * balanced_gravity_[a];
     }
   }
-}
-
-// A granular half list of the particle pairs within r_i + r_j + skin; the
-// skin must reach the lubrication cut-off.
-void FixLbMbb::request_pair_list()
-{
-  if (neighbor->skin < lubrication_.cutoff)
-    fail(format("lub_pairs needs the neighbour skin (%g m) to reach the lubrication cut-off lub_cutoff "
-                "dx = %g m: use 'neighbor %g bin'",
-                neighbor->skin, lubrication_.cutoff, lubrication_.cutoff));
-  if (!comm->ghost_velocity)
-    fail("lub_pairs needs the velocities of ghost atoms: add 'communicate single vel yes'");
-  const int request = neighbor->request(this);
-  neighbor->requests[request]->pair = 0;
-  neighbor->requests[request]->fix = 1;
-  neighbor->requests[request]->half = 0;
-  neighbor->requests[request]->gran = 1;
-}
-
-void FixLbMbb::init_list(int, NeighList *list) { pair_list_ = list; }
-
-void FixLbMbb::add_pair_lubrication()
-{
-  double **x = atom->x, **v = atom->v, **f = atom->f;
-  const int nlocal = atom->nlocal;
-  for (int ii = 0; ii < pair_list_->inum; ++ii) {
-    const int i = pair_list_->ilist[ii];
-    if (!(atom->mask[i] & groupbit)) continue;
-    const int *neighbours = pair_list_->firstneigh[i];
-    for (int jj = 0; jj < pair_list_->numneigh[i]; ++jj) {
-      const int j = neighbours[jj] & NEIGHMASK;
-      if (!(atom->mask[j] & groupbit)) continue;
-      // Ghost velocities lag half a step at most; the pair force uses them.
-      const std::array<double, 3> F = lbdem::pair_lubrication_force(
-          lubrication_, mu_, x[i], v[i], atom->radius[i], atom->rmass[i], x[j], v[j], atom->radius[j],
-          atom->rmass[j], update->dt, geometry_.dimension);
-      for (int a = 0; a < 3; ++a) {
-        if (i < nlocal) f[i][a] += F[a];
-        if (j < nlocal) f[j][a] -= F[a];
-      }
-    }
-  }
+  // Last: the implicit lubrication takes every other force of the step
+  // into the velocity it damps (fix_lb_mbb_lubrication.cpp).
+  lubrication_meter_.start();
+  add_lubrication();
+  lubrication_meter_.stop(0);
 }
 
 double FixLbMbb::fluid_volume_of(int i) const
@@ -454,16 +432,4 @@ void FixLbMbb::correct_fluid_mass()
   if (group->count(igroup) == 0) return;  // no particles: nothing changes the mass
   const std::array<double, 2> m = global_fluid_mass_and_cells();
   if (m[1] > 0.0) lattice_->add_uniform_density(1.0 - m[0] / m[1]);
-}
-
-void FixLbMbb::add_lubrication()
-{
-  double **x = atom->x, **v = atom->v, **f = atom->f;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    const std::array<double, 3> F =
-        lbdem::wall_lubrication_force(walls_, lubrication_, mu_, x[i], v[i], atom->radius[i],
-                                      atom->rmass[i], update->dt);
-    for (int a = 0; a < 3; ++a) f[i][a] += F[a];
-  }
 }

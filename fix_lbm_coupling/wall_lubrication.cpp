@@ -14,20 +14,23 @@ std::vector<WallPlane> lattice_wall_planes(const lbm::Faces& faces, const std::a
   return walls;
 }
 
-std::array<double, 3> wall_lubrication_force(const std::vector<WallPlane>& walls,
-                                             const lbm::LubricationLaw& law, double mu,
-                                             const double x[3], const double v[3], double radius,
-                                             double mass, double dt) {
-  std::array<double, 3> f{0.0, 0.0, 0.0};
+std::array<double, 3> wall_lubrication_coefficients(const std::vector<WallPlane>& walls,
+                                                    const lbm::LubricationLaw& law, double mu,
+                                                    const double x[3], double radius) {
+  std::array<double, 3> k{0.0, 0.0, 0.0};
   for (const WallPlane& w : walls) {
     const double gap = (x[w.axis] - w.offset) * w.normal - radius;
-    double k = lbm::lubrication_coefficient(law, mu, radius, gap);  // a* = r for a wall
-    if (k == 0.0) continue;
-    if (mass > 0.0 && dt > 0.0) k = std::min(k, mass / dt);
-    // v . n with n = normal e_axis; the force opposes the normal motion.
-    f[w.axis] -= k * v[w.axis];
+    k[std::size_t(w.axis)] += lbm::lubrication_coefficient(law, mu, radius, gap);  // a* = r for a wall
   }
-  return f;
+  return k;
+}
+
+std::array<double, 3> wall_lubrication_force(const std::vector<WallPlane>& walls,
+                                             const lbm::LubricationLaw& law, double mu,
+                                             const double x[3], const double v[3], double radius) {
+  const std::array<double, 3> k = wall_lubrication_coefficients(walls, law, mu, x, radius);
+  // v . n with n = normal e_axis; the force opposes the normal motion.
+  return {-k[0] * v[0], -k[1] * v[1], -k[2] * v[2]};
 }
 
 }  // namespace lbdem

@@ -9,12 +9,8 @@
 // for a 2D disk of one cell's depth). Only the normal component of the
 // relative velocity enters: the squeeze force is normal to the surfaces, and
 // the tangential lubrication terms grow only like log(1/h).
-// The force is a stiff damper (K grows like 1/h): integrated explicitly it is
-// stable only for dt < 2 m / K, which one DEM step of Table I's set-up
-// violates a few hundredths of a cell from a wall. K is therefore capped at
-// m / dt, the damping that stops the normal approach within one step
-// instead of reversing it (an unconditionally stable limit of the implicit
-// update v' = v / (1 + K dt / m)).
+// The force is a stiff damper (K grows like 1/h): the fix integrates it
+// implicitly (implicit_lubrication.h) from the per-axis coefficients.
 // Pure C++ (SI units throughout), so it is tested without LIGGGHTS.
 #pragma once
 
@@ -36,11 +32,16 @@ struct WallPlane {
 std::vector<WallPlane> lattice_wall_planes(const lbm::Faces& faces, const std::array<double, 3>& box_lo,
                                            const std::array<double, 3>& box_hi, int dimension);
 
-// Sum of the lubrication forces of all walls on one particle [N]; mass [kg]
-// and dt [s] set the stability cap (mass = 0: no cap).
+// Per axis, the summed coefficient K [kg/s] of the walls across it at the
+// particle's gaps (zero above the cut-off).
+std::array<double, 3> wall_lubrication_coefficients(const std::vector<WallPlane>& walls,
+                                                    const lbm::LubricationLaw& law, double mu,
+                                                    const double x[3], double radius);
+
+// The law itself, F = -K (v . n) n summed over the walls [N], for a given
+// velocity (the fix integrates it implicitly instead).
 std::array<double, 3> wall_lubrication_force(const std::vector<WallPlane>& walls,
                                              const lbm::LubricationLaw& law, double mu,
-                                             const double x[3], const double v[3], double radius,
-                                             double mass = 0.0, double dt = 0.0);
+                                             const double x[3], const double v[3], double radius);
 
 }  // namespace lbdem

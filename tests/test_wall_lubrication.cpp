@@ -67,26 +67,16 @@ int main() {
     const double r2 = 2 * r, h = 0.3 * dx;
     const double xi[3] = {0, 0, 0}, xj[3] = {r + r2 + h, 0, 0};
     const double vi[3] = {v, 0.5 * v, 0}, vj[3] = {-v, 0, 0};  // closing at 2 v; tangential part ignored
-    const auto F = lbdem::pair_lubrication_force(law, mu, xi, vi, r, 1.0, xj, vj, r2, 1.0, 0.0, 2);
+    const auto F = lbdem::pair_lubrication_force(law, mu, xi, vi, r, xj, vj, r2, 2);
     const double a = r * r2 / (r + r2);
     const double expected = -6 * M_PI * mu * a * a * (2 * v) * (1 / h - 1 / law.cutoff);
     check_near("pair: F_x / analytic (sphere law, a*)", F[0] / expected, 1.0, 1e-12);
     check_near("pair: no force across the line of centres", F[1], 0.0, 0.0);
-    const auto G = lbdem::pair_lubrication_force(law, mu, xj, vj, r2, 1.0, xi, vi, r, 1.0, 0.0, 2);
+    const auto G = lbdem::pair_lubrication_force(law, mu, xj, vj, r2, xi, vi, r, 2);
     check_near("pair: action = reaction", G[0] / F[0], -1.0, 1e-12);
     const double xf[3] = {r + r2 + 1.2 * dx, 0, 0};
     check_near("pair: none above the cut-off",
-               lbdem::pair_lubrication_force(law, mu, xi, vi, r, 1.0, xf, vj, r2, 1.0, 0.0, 2)[0], 0.0, 0.0);
-  }
-  {  // the stability cap: K <= m / dt, so the approach stops within a step
-    lbm::LubricationLaw law;
-    law.cutoff = dx;
-    law.min_gap = 0.01 * dx;
-    const double m = 1e-10, dt = 1e-6;  // m / dt = 1e-4 < K = 6.7e-4
-    const double x[3] = {5 * dx, r + 0.01 * dx, 0};
-    const double vel[3] = {0.0, -v, 0.0};
-    const auto F = lbdem::wall_lubrication_force(walls, law, mu, x, vel, r, m, dt);
-    check_near("capped damping: F dt / (m v) (stops, does not reverse)", F[1] * dt / (m * v), 1.0, 1e-12);
+               lbdem::pair_lubrication_force(law, mu, xi, vi, r, xf, vj, r2, 2)[0], 0.0, 0.0);
   }
   return summary();
 }

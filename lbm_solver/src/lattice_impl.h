@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <new>
 #include <unordered_map>
@@ -471,16 +472,33 @@ class LatticeImpl final : public Lattice {
     intervals_.clear();
     for (int z = 0; z < grid_.nz; ++z)
       for (int y = 0; y < grid_.ny; ++y) {
+        const CellFlag* row = flags_.data() + grid_.index(0, y, z);
         int x = 0;
         while (x < grid_.nx) {
-          while (x < grid_.nx && flags_[grid_.index(x, y, z)] != CellFlag::Fluid) ++x;
+          while (x < grid_.nx && row[x] != CellFlag::Fluid) ++x;
           const int x0 = x;
-          while (x < grid_.nx && flags_[grid_.index(x, y, z)] == CellFlag::Fluid) ++x;
+          x = end_of_fluid_run(row, x, grid_.nx);
           if (x > x0) intervals_.push_back({grid_.index(x0, y, z), std::int32_t(x - x0)});
         }
       }
     if (walls_dirty_) rebuild_wall_links();
     geometry_dirty_ = false;
+  }
+
+  // First non-fluid cell of row[x..n) (n if none). Fluid is the flag 0, so
+  // eight cells at a time are fluid when their bytes read as one zero word:
+  // the geometry is rebuilt after every step in which a particle covered or
+  // uncovered a cell, and a row of a suspension is mostly long fluid runs.
+  static int end_of_fluid_run(const CellFlag* row, int x, int n) {
+    static_assert(std::uint8_t(CellFlag::Fluid) == 0 && sizeof(CellFlag) == 1);
+    while (x + 8 <= n) {
+      std::uint64_t word;
+      std::memcpy(&word, row + x, sizeof word);
+      if (word != 0) break;
+      x += 8;
+    }
+    while (x < n && row[x] == CellFlag::Fluid) ++x;
+    return x;
   }
 
   // Links to static walls from every cell that is or may become fluid

@@ -174,6 +174,7 @@ void ParticleCoupling::cover_trapped_cells(const std::vector<Particle>& particle
   };
   for (std::size_t k = 0; k < particles.size(); ++k) {
     const Particle& p = particles[k];
+    if (!near_other_solid(std::int32_t(k), bounding_box(p, false))) continue;
     CellBox b = bounding_box(p, false);
     for (int a = 0; a < dim_; ++a) {
       const int n = a == 0 ? grid_.nx : a == 1 ? grid_.ny : grid_.nz;
@@ -204,6 +205,32 @@ void ParticleCoupling::cover_trapped_cells(const std::vector<Particle>& particle
           ++stats_.covered_cells;  // the loop runs over interior cells only
         }
   }
+}
+
+// Whether a wall cell or a cell of another particle (or image) lies within
+// three cells of particle k's box. A cell outside one sphere or disk cannot
+// have all its neighbours inside it (it lies between two opposite
+// neighbours, and the body is convex), so a trapped cell touches at least
+// two bodies; a particle with no other solid within two cells of its box
+// has none, and one more cell covers a trapped cell that makes its own
+// neighbour trapped. Most particles of a suspension are skipped this way.
+bool ParticleCoupling::near_other_solid(std::int32_t k, CellBox b) const {
+  const CellFlag* flags = lattice_.flag_data();
+  const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
+  for (int a = 0; a < dim_; ++a) {
+    b.lo[a] = std::max(b.lo[a] - 3, -1);
+    b.hi[a] = std::min(b.hi[a] + 3, n[a]);
+  }
+  for (int z = b.lo[2]; z <= b.hi[2]; ++z)
+    for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
+      const std::int64_t row = grid_.index(0, y, z);
+      for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
+        const std::int32_t o = owner_[std::size_t(row + x)];
+        const CellFlag f = flags[row + x];
+        if ((o >= 0 && o != k) || f == CellFlag::Wall || f == CellFlag::MovingWall) return true;
+      }
+    }
+  return false;
 }
 
 void ParticleCoupling::apply_transitions(const std::vector<Particle>& particles) {
@@ -301,8 +328,18 @@ void ParticleCoupling::build_links(const std::vector<Particle>& particles) {
     const double deep = std::max(0.0, p.radius - 1.5);
     const CellBox b = bounding_box(p, true);
     for (int z = b.lo[2]; z <= b.hi[2]; ++z)
-      for (int y = b.lo[1]; y <= b.hi[1]; ++y)
+      for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
+        // The row's middle cells, well inside the deep core, are skipped
+        // without a look (the margin of one cell keeps the d2 test below
+        // the only judge of the cells near the core's edge).
+        const double dy = y + 0.5 - p.x[1], dz = dim_ == 3 ? z + 0.5 - p.x[2] : 0.0;
+        const double core2 = deep * deep - dy * dy - dz * dz;
+        const double half = core2 > 0.0 ? std::sqrt(core2) - 1.0 : -1.0;
+        const int skip_lo = half > 0.0 ? int(std::ceil(p.x[0] - 0.5 - half)) : b.hi[0] + 1;
+        const int skip_hi = half > 0.0 ? int(std::floor(p.x[0] - 0.5 + half)) : b.hi[0];
         for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
+          if (x == skip_lo) x = skip_hi + 1;
+          if (x > b.hi[0]) break;
           const std::int64_t s = grid_.index(x, y, z);
           if (owner_[std::size_t(s)] != std::int32_t(k)) continue;
           const std::array<double, 3> cs = cell_centre(x, y, z);
@@ -342,6 +379,7 @@ void ParticleCoupling::build_links(const std::vector<Particle>& particles) {
             link_arm_.push_back({at[0] - p.x[0], at[1] - p.x[1], dim_ == 3 ? at[2] - p.x[2] : 0.0});
           }
         }
+      }
   }
   stats_.links = long(links_.size());
 }

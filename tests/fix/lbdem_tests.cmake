@@ -4,23 +4,26 @@
 #   units_table1     UnitConverter reproduces Table I's lattice column
 #   lbdem_options    keyword, box and channel checks of the pure C++ pieces
 #   random_packing   the initial packing reaches 50 % without overlaps
+#   wall_lubrication, implicit_lubrication   the lubrication law and its
+#                    implicit integration (stable at any DEM step)
+#   adaptive_contact_check   the adaptive sub-cycle's contact test
 #   lbdem_*          decks run through lbdem: a pure-fluid channel, `clear`,
 #                    and bad input that must fail with a message naming it
 
 set(lbdem_tests_dir ${PROJECT_SOURCE_DIR}/tests)
 set(lbdem_decks ${lbdem_tests_dir}/test_lbdem_decks)
 
-add_executable(test_units_table1 ${lbdem_tests_dir}/test_units_table1.cpp)
-target_link_libraries(test_units_table1 PRIVATE lbdem_coupling_core)
-add_test(NAME units_table1 COMMAND test_units_table1)
-
-add_executable(test_lbdem_options ${lbdem_tests_dir}/test_lbdem_options.cpp)
-target_link_libraries(test_lbdem_options PRIVATE lbdem_coupling_core)
-add_test(NAME lbdem_options COMMAND test_lbdem_options)
-
-add_executable(test_wall_lubrication ${lbdem_tests_dir}/test_wall_lubrication.cpp)
-target_link_libraries(test_wall_lubrication PRIVATE lbdem_coupling_core)
-add_test(NAME wall_lubrication COMMAND test_wall_lubrication)
+# Engine-free pieces of the fix (lbdem_coupling_core), one program each.
+function(lbdem_core_test name)
+  add_executable(test_${name} ${lbdem_tests_dir}/test_${name}.cpp)
+  target_link_libraries(test_${name} PRIVATE lbdem_coupling_core)
+  add_test(NAME ${name} COMMAND test_${name})
+endfunction()
+lbdem_core_test(units_table1)
+lbdem_core_test(lbdem_options)
+lbdem_core_test(wall_lubrication)
+lbdem_core_test(implicit_lubrication)
+lbdem_core_test(adaptive_contact_check)
 
 add_executable(test_random_packing ${lbdem_tests_dir}/test_random_packing.cpp)
 target_link_libraries(test_random_packing PRIVATE lbdem_packing)

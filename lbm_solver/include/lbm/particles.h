@@ -160,6 +160,7 @@ class ParticleCoupling {
 
   void cover_cells(const std::vector<Particle>& particles);
   void cover_trapped_cells(const std::vector<Particle>& particles);
+  bool near_other_solid(std::int32_t k, CellBox box) const;
   void apply_transitions(const std::vector<Particle>& particles);
   void mirror_neighbour_state(bool needed);
   void refill(std::int64_t cell, int k);  // k = -1: the particle is gone

@@ -1,0 +1,128 @@
+// fix lb/mbb: the lubrication correction of every DEM step (Eq. 21-22 at the
+// walls; lub_pairs: between particles), integrated implicitly so that it is
+// stable at any DEM step (implicit_lubrication.h):
+//   1. per owned atom: the end-of-kick velocity w = v + dt f / m from the
+//      forces so far, the dampers of its walls and pairs, their sum S and
+//      its damping rate r = dt S / m;
+//   2. lub_pairs: (w, r) of the owners to their ghosts (forward
+//      communication), so that both sides of a pair use the same values;
+//   3. each damper's force from w and r.
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "fix_lb_mbb.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "pair_lubrication.h"
+#include "text_format.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using lbdem::format;
+
+void FixLbMbb::add_lubrication()
+{
+  const bool walls = options_.lubrication && !walls_.empty();
+  const bool pairs = options_.lub_pairs && pair_list_;
+  if (!walls && !pairs) return;
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const double dt = update->dt;
+  lub_state_.resize(std::size_t(nall));
+  lub_walls_.resize(std::size_t(nlocal));
+  lub_pairs_.clear();
+  for (int i = 0; i < nlocal; ++i) {
+    LubricationState &s = lub_state_[std::size_t(i)];
+    s.rate = 0.0;
+    if (!(atom->mask[i] & groupbit)) continue;
+    for (int a = 0; a < 3; ++a) s.w[a] = v[i][a] + dt * f[i][a] / atom->rmass[i];
+    lub_walls_[std::size_t(i)] = walls ? lbdem::wall_lubrication_coefficients(walls_, lubrication_, mu_, x[i],
+                                                                             atom->radius[i])
+                                       : std::array<double, 3>{0.0, 0.0, 0.0};
+    const std::array<double, 3> &k = lub_walls_[std::size_t(i)];
+    s.rate = k[0] + k[1] + k[2];  // the sum S for now; the rate below
+  }
+  if (pairs) {
+    for (int ii = 0; ii < pair_list_->inum; ++ii) {
+      const int i = pair_list_->ilist[ii];
+      if (!(atom->mask[i] & groupbit)) continue;
+      const int *neighbours = pair_list_->firstneigh[i];
+      for (int jj = 0; jj < pair_list_->numneigh[i]; ++jj) {
+        const int j = neighbours[jj] & NEIGHMASK;
+        if (!(atom->mask[j] & groupbit)) continue;
+        const lbdem::Damper d = lbdem::pair_lubrication_damper(lubrication_, mu_, x[i], atom->radius[i], x[j],
+                                                               atom->radius[j], geometry_.dimension);
+        if (d.k == 0.0) continue;
+        lub_pairs_.push_back({i, j, d});
+        // Newton off: a pair with a ghost is listed on both ranks (or, for
+        // a periodic image, from both atoms), so each owner sums its own.
+        lub_state_[std::size_t(i)].rate += d.k;
+        if (j < nlocal) lub_state_[std::size_t(j)].rate += d.k;
+      }
+    }
+  }
+  for (int i = 0; i < nlocal; ++i)
+    if (atom->mask[i] & groupbit)
+      lub_state_[std::size_t(i)].rate = lbdem::damping_rate(lub_state_[std::size_t(i)].rate, atom->rmass[i], dt);
+  if (pairs) {
+    comm_mode_ = CommMode::Lubrication;
+    comm->forward_comm_fix(this);
+    comm_mode_ = CommMode::Motion;
+  }
+  for (int i = 0; i < nlocal; ++i) {
+    if (!walls || !(atom->mask[i] & groupbit)) continue;
+    const LubricationState &s = lub_state_[std::size_t(i)];
+    const std::array<double, 3> F = lbdem::implicit_wall_force(lub_walls_[std::size_t(i)], s.w, s.rate);
+    for (int a = 0; a < 3; ++a) f[i][a] += F[a];
+  }
+  for (const PairDamper &p : lub_pairs_) {
+    const LubricationState &si = lub_state_[std::size_t(p.i)], &sj = lub_state_[std::size_t(p.j)];
+    const std::array<double, 3> F = lbdem::implicit_pair_force(p.damper, si.w, si.rate, sj.w, sj.rate);
+    for (int a = 0; a < 3; ++a) {
+      f[p.i][a] += F[a];
+      if (p.j < nlocal) f[p.j][a] -= F[a];
+    }
+  }
+}
+
+// The implicit lubrication damps the velocity the forces so far would give
+// at the end of the step: a fix that adds a force after this one is not in
+// it (its force still acts, only explicitly). enforce2d only removes
+// out-of-plane parts and may come after.
+void FixLbMbb::check_force_order() const
+{
+  if (!options_.lubrication && !options_.lub_pairs) return;
+  bool after = false;
+  for (int i = 0; i < modify->nfix; ++i) {
+    Fix *other = modify->fix[i];
+    if (other == this) {
+      after = true;
+      continue;
+    }
+    if (!after || !(modify->fmask[i] & FixConst::POST_FORCE)) continue;
+    if (std::string(other->style) == "enforce2d") continue;
+    warning(format("fix %s (%s) adds its force after fix lb/mbb: the implicit lubrication does not see it "
+                   "(define fix lb/mbb after it)",
+                   other->id, other->style));
+  }
+}
+
+// A granular half list of the particle pairs within r_i + r_j + skin; the
+// skin must reach the lubrication cut-off.
+void FixLbMbb::request_pair_list()
+{
+  if (neighbor->skin < lubrication_.cutoff)
+    fail(format("lub_pairs needs the neighbour skin (%g m) to reach the lubrication cut-off lub_cutoff "
+                "dx = %g m: use 'neighbor %g bin'",
+                neighbor->skin, lubrication_.cutoff, lubrication_.cutoff));
+  const int request = neighbor->request(this);
+  neighbor->requests[request]->pair = 0;
+  neighbor->requests[request]->fix = 1;
+  neighbor->requests[request]->half = 0;
+  neighbor->requests[request]->gran = 1;
+}
+
+void FixLbMbb::init_list(int, NeighList *list) { pair_list_ = list; }
