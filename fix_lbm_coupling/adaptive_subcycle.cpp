@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+
+#include "lbm/pair_search.h"
 
 namespace lbdem {
 
@@ -28,42 +29,22 @@ bool contact_possible(const std::vector<MovingDisk>& particles, const std::vecto
       const double vn = std::fabs(p.v[std::size_t(w.axis)]), an = std::fabs(p.a[std::size_t(w.axis)]);
       if (gap <= closing(vn, an, horizon, safety)) return true;
     }
-  // Buckets at least as wide as the largest distance at which a pair can
-  // still meet, so only neighbouring buckets hold candidates.
+  std::vector<std::array<double, 3>> x;
+  x.reserve(particles.size());
+  for (const MovingDisk& p : particles) x.push_back(p.x);
   const double reach = 2.0 * rmax + closing(2.0 * vmax, 2.0 * amax, horizon, safety);
-  auto key = [&](const std::array<double, 3>& x, const int shift[3]) {
-    long long k[3];
-    for (int a = 0; a < 3; ++a) k[a] = a < dimension ? (long long)std::floor(x[a] / reach) + shift[a] : 0;
-    return (k[0] * 73856093LL) ^ (k[1] * 19349663LL) ^ (k[2] * 83492791LL);
-  };
-  std::unordered_multimap<long long, int> buckets;
-  const int none[3] = {0, 0, 0};
-  for (std::size_t i = 0; i < particles.size(); ++i) buckets.emplace(key(particles[i].x, none), int(i));
-  const int zr = dimension == 3 ? 1 : 0;
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    const MovingDisk& p = particles[i];
-    for (int dz = -zr; dz <= zr; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int shift[3] = {dx, dy, dz};
-          auto range = buckets.equal_range(key(p.x, shift));
-          for (auto it = range.first; it != range.second; ++it) {
-            const std::size_t j = std::size_t(it->second);
-            if (j <= i) continue;
-            const MovingDisk& q = particles[j];
-            double d2 = 0.0;
-            std::array<double, 3> dv{0.0, 0.0, 0.0}, da{0.0, 0.0, 0.0};
-            for (int a = 0; a < dimension; ++a) {
-              d2 += (p.x[std::size_t(a)] - q.x[std::size_t(a)]) * (p.x[std::size_t(a)] - q.x[std::size_t(a)]);
-              dv[std::size_t(a)] = p.v[std::size_t(a)] - q.v[std::size_t(a)];
-              da[std::size_t(a)] = p.a[std::size_t(a)] - q.a[std::size_t(a)];
-            }
-            const double gap = std::sqrt(d2) - p.radius - q.radius;
-            if (gap <= closing(norm(dv), norm(da), horizon, safety)) return true;
-          }
-        }
-  }
-  return false;
+  return lbm::any_pair_within(x, reach, dimension, [&](std::size_t i, std::size_t j) {
+    const MovingDisk &p = particles[i], &q = particles[j];
+    double d2 = 0.0;
+    std::array<double, 3> dv{0.0, 0.0, 0.0}, da{0.0, 0.0, 0.0};
+    for (std::size_t a = 0; a < std::size_t(dimension); ++a) {
+      d2 += (p.x[a] - q.x[a]) * (p.x[a] - q.x[a]);
+      dv[a] = p.v[a] - q.v[a];
+      da[a] = p.a[a] - q.a[a];
+    }
+    const double gap = std::sqrt(d2) - p.radius - q.radius;
+    return gap <= closing(norm(dv), norm(da), horizon, safety);
+  });
 }
 
 }  // namespace lbdem

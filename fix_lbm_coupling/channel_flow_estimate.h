@@ -8,7 +8,7 @@
 //   u(y)   = G / (2 mu) y (D - y),          mu = rho nu
 //   U_max  = G D^2 / (8 mu)                 (centre line)
 //   U_mean = (1/D) int_0^D u dy = G D^2 / (12 mu) = (2/3) U_max
-//   Re_0   = U_mean D / nu                  (DESIGN.md, channel convention)
+//   Re_0   = U_mean D / nu                  (ARCHITECTURE.md, "Units, 2D and the channel")
 //
 // The formulas are dimensionally homogeneous: they hold in SI and in lattice
 // units alike (Table I: G = 1.92e-6, D = 100, nu = 0.2, rho = 1 gives

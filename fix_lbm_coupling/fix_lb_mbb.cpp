@@ -14,6 +14,7 @@
 #include "error.h"
 #include "group.h"
 #include "memory.h"
+#include "modify.h"
 #include "atom.h"
 #include "input_error.h"
 #include "text_format.h"
@@ -30,6 +31,9 @@ namespace {
 
 const char axis_name[3] = {'x', 'y', 'z'};
 
+// tau - 1/2 below this is warned about (nu_lattice below 3e-3).
+constexpr double kTauMarginWarning = 0.01;
+
 bool relative_match(double a, double b, double tolerance) {
   return std::abs(a - b) <= tolerance * std::max(std::abs(a), std::abs(b));
 }
@@ -41,6 +45,12 @@ bool relative_match(double a, double b, double tolerance) {
 FixLbMbb::FixLbMbb(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
   require_supported_run();
+  // One lattice per box: a second fix would hand the particles a second
+  // fluid force.
+  for (int i = 0; i < modify->nfix; ++i)
+    if (modify->fix[i] && std::strcmp(modify->fix[i]->style, style) == 0 && std::strcmp(modify->fix[i]->id, id) != 0)
+      fail(format("a second fix lb/mbb (%s) beside fix %s: one lattice per box; unfix %s first", id,
+                  modify->fix[i]->id, modify->fix[i]->id));
   parse_arguments(narg, arg);
   box_ = describe_box();
   build_lattice();
@@ -250,6 +260,12 @@ void FixLbMbb::report_setup()
                  units_->tau(), units_->nu(), units_->nu_lattice()));
   message(format("dt_LBM = %.10g s, subcycle %d -> the deck's timestep must be dt_LBM / %d = %.10g s",
                  units_->dt(), options_.subcycle, options_.subcycle, units_->dt() / options_.subcycle));
+  // Near tau = 1/2 the lattice viscosity vanishes: BGK's non-equilibrium
+  // part hardly relaxes and the smallest disturbance grows.
+  if (units_->tau() - 0.5 < kTauMarginWarning)
+    warning(format("tau = %.10g is within %g of 1/2 (nu_lattice = %.3g): BGK is at the edge of stability and "
+                   "under-resolves the viscous layer; a longer dt_LBM or a smaller dx raises tau",
+                   units_->tau(), kTauMarginWarning, units_->nu_lattice()));
 
   const std::array<double, 3> &G = options_.force;
   std::string drive = "no body force";
@@ -357,8 +373,8 @@ void FixLbMbb::check_box_unchanged() const
 
 void FixLbMbb::check_timestep() const
 {
-  // DESIGN.md, "One LBM step": LIGGGHTS' timestep is dt_LBM / lambda.
-  const double wanted = units_->dt() / options_.subcycle;
+  // ARCHITECTURE.md, "Units, 2D and the channel": the timestep is dt_LBM / lambda (or the cycle's).
+  const double wanted = cycle_timestep();
   if (!relative_match(update->dt, wanted, 1e-6))
     fail(format("the timestep is %.10g s, but with dt_LBM = %.10g s and subcycle %d it must be "
                 "dt_LBM / subcycle = %.10g s: use 'timestep %.10g'",
@@ -372,6 +388,10 @@ void FixLbMbb::check_timestep() const
 void FixLbMbb::setup(int vflag)
 {
   check_ghost_cutoff();
+  if (first_run_ && restored_lbm_step_ < 0) check_start_overlaps();
+  first_run_ = false;
+  group_atoms_ = global_group_count();
+  remember_group_atoms();
   post_force(vflag);
   run_first_lbm_step_ = lattice_->time();
   run_meter_.reset();
@@ -381,8 +401,13 @@ void FixLbMbb::setup(int vflag)
   forces_meter_.reset();
   lubrication_meter_.reset();
   run_started_ = std::chrono::steady_clock::now();
-  cycle_steps_ = options_.subcycle;  // init() left the timestep at dt_LBM / lambda
-  cycle_done_ = 0;
+  // A sub-cycle under way goes on across run commands and restarts, so that
+  // a run split into pieces (adaptive runs go in chunks) is the same run.
+  if (!cycle_continues_) {
+    cycle_steps_ = options_.subcycle;  // init() left the timestep at dt_LBM / lambda
+    cycle_done_ = 0;
+  }
+  cycle_continues_ = true;
   cycles_single_ = cycles_subcycled_ = 0;
   if (options_.thermo > 0) print_progress_header();
 }
@@ -400,10 +425,12 @@ void FixLbMbb::advance_fluid_one_step()
 {
   // Without particles the coupling maps an empty list: no links, no passes.
   mapping_meter_.start();
+  check_no_atoms_lost();
   map_particles_to_lattice();
   balance_gravity();
   mapping_meter_.stop(0);
   step_lattice();
+  if (lattice_->time() == run_first_lbm_step_ + 1) check_fluid_now();
   forces_meter_.start();
   collect_link_forces();
   hand_forces_to_dem();
@@ -429,6 +456,19 @@ void FixLbMbb::step_lattice()
   run_meter_.stop(cells);
 }
 
+// The watchdog's full check outside its interval (every 100 LBM steps):
+// before fields are written, at every progress line, after a run's first
+// LBM step and at the end of every run, so that a blow-up in a short run
+// or after the last periodic check is never handed on as a result.
+void FixLbMbb::check_fluid_now() const
+{
+  try {
+    lattice_->check_stability();
+  } catch (const lbm::StabilityError &e) {
+    fail_unstable(e);
+  }
+}
+
 // A blow-up caught by the lattice's watchdog: step, cell, position, advice.
 void FixLbMbb::fail_unstable(const lbm::StabilityError &e) const
 {
@@ -448,6 +488,7 @@ void FixLbMbb::fail_unstable(const lbm::StabilityError &e) const
 
 void FixLbMbb::post_run()
 {
+  check_fluid_now();
   const long steps = lattice_->time() - run_first_lbm_step_;
   const double mlups = global_mlups(run_meter_);
   message(format("run done: %ld LBM steps (%ld in total, fluid time %.6g s), fluid kernel %.4g s, %.4g MLUPS",
@@ -519,6 +560,7 @@ void FixLbMbb::print_progress_header()
 
 void FixLbMbb::print_progress()
 {
+  check_fluid_now();
   const double u = global_max_lattice_speed();
   const double mlups = global_mlups(interval_meter_);
   double yr = 0.0, pf = 0.0;

@@ -110,15 +110,30 @@ class FixLbMbb : public Fix {
   void set_subcycle(int lambda);
   void set_timestep(double dt);   // as fix dt/reset: elapsed time kept, integrators told
   void choose_next_cycle();       // adaptive: one DEM step or lambda for the next LBM step
+  double cycle_timestep() const;
   int cycle_steps_ = 1;           // DEM steps in the current LBM step
   int cycle_done_ = 0;
+  bool cycle_continues_ = false;  // a later run (or a restart) goes on with the cycle above
   long cycles_single_ = 0, cycles_subcycled_ = 0;
   void check_ghost_cutoff() const;
+  // Atoms of the group must not vanish (fix_lb_mbb_atom_watch.cpp).
+  long global_group_count() const;
+  void remember_group_atoms();
+  void check_no_atoms_lost();
+  void check_start_overlaps() const;
+  struct SeenAtom {
+    long tag;
+    double x[3];  // [m], at the last LBM step
+  };
+  std::vector<SeenAtom> last_seen_;
+  long group_atoms_ = 0;
+  bool first_run_ = true;
 
-  // One LBM step (DESIGN.md, "One LBM step"): the particle pieces live in
+  // One LBM step (ARCHITECTURE.md, "One LBM step"): the particle pieces live in
   // fix_lb_mbb_particles.cpp, the lattice and coupling in lbm_solver.
   void advance_fluid_one_step();
   void map_particles_to_lattice();  // 1-2: solid cells, transitions, boundary links
+  void check_particle_speeds() const;
   void step_lattice();              // 3-4: collide, stream, bounce back (lbm::Lattice)
   void collect_link_forces();       // 4: momentum exchange on the links (Ladd 1994)
   void hand_forces_to_dem();        // 5: force and torque held over the sub-cycle
@@ -159,6 +174,7 @@ class FixLbMbb : public Fix {
   // For errors only this rank sees (a blow-up in its block): stops all ranks.
   [[noreturn]] void fail_here(const std::string &text) const;
   [[noreturn]] void fail_unstable(const lbm::StabilityError &e) const;
+  void check_fluid_now() const;  // the watchdog outside its interval
 
   lbdem::LbMbbOptions options_;
   std::optional<lbdem::UnitConverter> units_;

@@ -36,13 +36,7 @@ void FixLbMbb::write_fields()
   if (!field_writer_ || lattice_->time() % options_.fields_every != 0) return;
   const double time = options_.fields_units == "lattice" ? double(lattice_->time())
                                                          : units_->time_to_si(double(lattice_->time()));
-  // No garbage in the files: the watchdog looks at this step first, even
-  // when its own interval would not.
-  try {
-    lattice_->check_stability();
-  } catch (const lbm::StabilityError &e) {
-    fail_unstable(e);
-  }
+  check_fluid_now();  // no garbage in the files
   try {
     if (frame_.moving()) {
       // In the deck's frame (lattice_frame.h): velocities plus U_f, cells

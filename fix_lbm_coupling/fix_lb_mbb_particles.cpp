@@ -148,8 +148,7 @@ void FixLbMbb::resolve_contact_time()
       }
   MPI_Allreduce(MPI_IN_PLACE, &t_c, 1, MPI_DOUBLE, MPI_MIN, world);
   if (t_c >= 1e300) {
-    if (options_.adaptive && update->dt != units_->dt() / options_.subcycle)
-      set_timestep(units_->dt() / options_.subcycle);
+    if (options_.adaptive && update->dt != cycle_timestep()) set_timestep(cycle_timestep());
     if (options_.subcycle_auto)
       fail("subcycle auto needs particles in the group, the material (fix property/global "
            "youngsModulus and poissonsRatio) and an impact velocity (contact_velocity, or a "
@@ -158,14 +157,14 @@ void FixLbMbb::resolve_contact_time()
   }
   if (options_.subcycle_auto) {
     const int lambda = std::max(1, int(std::ceil(options_.contact_steps * units_->dt() / t_c)));
-    if (lambda != options_.subcycle || update->dt != units_->dt() / lambda) set_subcycle(lambda);
-  } else if (options_.adaptive && update->dt != units_->dt() / options_.subcycle) {
-    set_timestep(units_->dt() / options_.subcycle);  // a run that ended in a single-step cycle
+    if (lambda != options_.subcycle) set_subcycle(lambda);
   }
-  const double steps = t_c / update->dt;
+  if ((options_.adaptive || options_.subcycle_auto) && update->dt != cycle_timestep())
+    set_timestep(cycle_timestep());
+  const double steps = t_c * options_.subcycle / units_->dt();
   message(format("Hertz contact time t_c = %.4g s at impact velocity %.4g m/s: %.3g DEM steps of %.4g s "
                  "(subcycle %d%s)",
-                 t_c, velocity, steps, update->dt, options_.subcycle,
+                 t_c, velocity, steps, units_->dt() / options_.subcycle, options_.subcycle,
                  options_.subcycle_auto ? ", auto" : ""));
   if (steps < 10.0)
     warning(format("a Hertz contact spans only %.3g DEM steps (fewer than 10): contacts are coarsely "
@@ -177,9 +176,21 @@ void FixLbMbb::resolve_contact_time()
 // does: elapsed time kept, integrators and pair style told.
 void FixLbMbb::set_subcycle(int lambda)
 {
+  if (cycle_continues_ && cycle_done_ > 0)
+    warning(format("subcycle auto changes lambda from %d to %d %d DEM steps into a sub-cycle: a new one starts",
+                   options_.subcycle, lambda, cycle_done_));
+  cycle_continues_ = false;
   options_.subcycle = lambda;
   set_timestep(units_->dt() / lambda);
   message(format("subcycle auto: %d DEM steps per LBM step, timestep set to %.10g s", lambda, update->dt));
+}
+
+// The timestep of the coming DEM steps: a sub-cycle under way when the last
+// run ended (or when the restart file was written) goes on with its own
+// length; otherwise a new one of lambda steps begins.
+double FixLbMbb::cycle_timestep() const
+{
+  return units_->dt() / (cycle_continues_ ? cycle_steps_ : options_.subcycle);
 }
 
 void FixLbMbb::set_timestep(double dt)
@@ -266,7 +277,29 @@ void FixLbMbb::map_particles_to_lattice()
     particle_atom_.push_back(i);
   }
   if (frame_.moving()) move_particles_to_lattice_frame();
+  check_particle_speeds();
   coupling_->map(particles_);
+}
+
+// A particle surface that crosses a large part of a cell per LBM step
+// covers and uncovers cells faster than the fluid can follow (the moving
+// boundary's velocity enters the links as a Mach number, like the fluid's):
+// above the fluid's mach_limit the run stops, naming the particle.
+void FixLbMbb::check_particle_speeds() const
+{
+  const double limit = options_.mach_limit * std::sqrt(1.0 / 3.0);  // lattice speed
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    const lbm::Particle &p = particles_[k];
+    const double u = std::sqrt(p.v[0] * p.v[0] + p.v[1] * p.v[1] + p.v[2] * p.v[2]);
+    if (!(u <= limit)) {
+      const int i = particle_atom_[k];
+      fail_here(format("atom %ld moves %.4g cells per LBM step on the lattice (Mach %.3g > mach_limit %g) at "
+                       "(%g, %g, %g) m before LBM step %ld: the moving boundary cannot follow; a shorter dt_LBM "
+                       "(smaller tau or dt) or a slower particle",
+                       long(atom->tag[i]), u, u / std::sqrt(1.0 / 3.0), options_.mach_limit, atom->x[i][0],
+                       atom->x[i][1], atom->x[i][2], lattice_->time() + 1));
+    }
+  }
 }
 
 // frame_velocity (lattice_frame.h): each particle once, moved onto the

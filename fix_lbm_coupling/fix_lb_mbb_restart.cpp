@@ -10,10 +10,8 @@
 // checkpoints every N LBM steps. The fluid is always at an LBM step
 // boundary. A resumed run continues as a second `run` command in the same
 // process would: LIGGGHTS recomputes the forces at its set-up, the fix adds
-// the held loads (restored per atom) and, like every run, starts a fresh
-// sub-cycle. A restart file written inside a sub-cycle (the DEM step not a
-// whole number of sub-cycles into the run) therefore resumes with a new one,
-// which the fix says when writing and when reading it.
+// the held loads (restored per atom) and goes on with the sub-cycle under
+// way, as every run does (a restart file may be written inside one).
 //
 // Reading: the deck does read_restart, then defines the fix with
 // restart_from; the constructor reads the checkpoint (refusing one of another
@@ -141,11 +139,6 @@ void FixLbMbb::write_fluid_checkpoint()
 // can be written here.
 void FixLbMbb::write_restart(FILE *fp)
 {
-  if (cycle_done_ != 0)
-    warning(format("a restart file is written %d DEM steps into a sub-cycle of %d: a run resumed from it starts "
-                   "a fresh sub-cycle (write restarts at whole sub-cycles, DEM steps a multiple of subcycle "
-                   "since the run began, to resume exactly)",
-                   cycle_done_, cycle_steps_));
   write_fluid_checkpoint();
   if (comm->me != 0) return;
   double state[GlobalSlots];
@@ -177,10 +170,18 @@ void FixLbMbb::restart(char *buf)
     fail(format("restart_from %s holds LBM step %ld, but the restart file was written at LBM step %ld: give the "
                 "checkpoint written with that restart file",
                 options_.restart_from->c_str(), restored_lbm_step_, lbm_step));
-  if (state[CycleDone] != 0.0)
-    message(format("the restart file was written %g DEM steps into a sub-cycle of %g: this run starts a fresh "
-                   "one with the held loads, as a new run command would",
-                   state[CycleDone], state[CycleSteps]));
+  // The sub-cycle under way goes on, as after a run command, if this deck
+  // sub-cycles as the written one did.
+  const int done = int(state[CycleDone]), steps = int(state[CycleSteps]);
+  const bool same = steps == options_.subcycle || (options_.adaptive && steps == 1);
+  if (same) {
+    cycle_done_ = done;
+    cycle_steps_ = steps;
+    cycle_continues_ = true;
+  }
+  if (done != 0)
+    message(format("the restart file was written %d DEM steps into a sub-cycle of %d: %s", done, steps,
+                   same ? "this run completes it" : "subcycle differs, this run starts a fresh one"));
 }
 
 int FixLbMbb::pack_restart(int i, double *buf)

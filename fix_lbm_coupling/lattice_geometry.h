@@ -8,7 +8,7 @@
 // with centres at lo + (j + 1/2) dx. Shrink-wrapped faces ("s", "m") move
 // with the particles and have no fixed lattice: they are refused.
 //
-// D2Q9 is a slab one cell deep (DESIGN.md, "2D"): it needs LIGGGHTS'
+// D2Q9 is a slab one cell deep (ARCHITECTURE.md, "Units, 2D and the channel"): it needs LIGGGHTS'
 // `dimension 2`, whose z direction is periodic and of arbitrary thickness;
 // the lattice ignores it. D3Q19 needs `dimension 3`.
 #pragma once
@@ -53,7 +53,7 @@ LatticeGeometry lattice_geometry_for_box(const BoxDescription& box, lbm::Stencil
                                          double dx);
 
 // The cells of one MPI rank: those whose centres lie in its LIGGGHTS
-// subdomain [sublo, subhi) (DESIGN.md, "Parallel"), as an offset and size in
+// subdomain [sublo, subhi) (ARCHITECTURE.md, "Parallel"), as an offset and size in
 // the global lattice. Neighbouring subdomains share their bounds, so the
 // blocks tile the lattice whatever the bounds are. Throws InputError when
 // the subdomain holds no cell centre along some axis.

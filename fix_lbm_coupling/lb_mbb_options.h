@@ -19,8 +19,8 @@
 //                 steps; the fix then sets the timestep   default: 1
 //   contact_steps N  DEM steps per contact for subcycle auto   default: 10
 //   adaptive yes|no  an LBM step's DEM part is one step of dt_LBM when no
-//                 pair or wall gap can close within it, lambda steps
-//                 otherwise                                   default: no
+//                 Hertz contact can start within it, lambda steps
+//                 otherwise (adaptive_subcycle.h)             default: no
 //   contact_velocity V  impact velocity of t_c [m/s]          default: U_max of
 //                 the particle-free channel (required otherwise)
 //   mach_limit M  largest lattice Mach number |u|/c_s (> 0)    default: 0.5
@@ -34,7 +34,8 @@
 //   lubrication yes|no  particle-wall lubrication (Eq. 21-22)  default: yes
 //   lub_cutoff H  lubrication cut-off gap h_c [dx]             default: 1
 //   lub_min_gap H smallest gap the lubrication law sees [dx]   default: 0.01
-//   lub_pairs yes|no  particle-particle lubrication as well     default: no
+//   lub_pairs yes|no  particle-particle lubrication as well (both
+//                 integrated implicitly, implicit_lubrication.h) default: no
 //   threads N     OpenMP threads of the fluid, 0 = OMP default default: 1
 //   mass_correction N  every N LBM steps with particles, shift every fluid
 //                 cell's density by the same amount so that the mean is rho_0

@@ -1,59 +1,68 @@
 #!/usr/bin/env bash
-# Where a coupled LBM step's time goes, for a dilute and a dense suspension on
-# the paper's channel (500 x 100 cells, d = 12, Re_0 = 40, Table I,
-# examples/dense_channel), and what the adaptive sub-cycle saves: each case
-# runs STEPS LBM steps and fix lb/mbb's end-of-run time split is tabulated
-# (fluid kernel, ghost exchange, bounce-back links, particle mapping with the
-# cell transitions, link forces and hand-over, lubrication, DEM and the
-# rest). The adaptive sub-cycle's saving is measured on a lone disk
-# (examples/single_particle_migration, d = 12, lambda 150, 20000 LBM steps in chunks of 1500
-# DEM steps, as `run` counts DEM steps and an adaptive LBM step may take one
-# or lambda of them), with and without it, one run after the other: seconds
-# per LBM step and their ratio. Writes benchmarks/results/coupling_split.csv
-# and .md.
+# Where a coupled LBM step's time goes, against the fluid kernel of the same
+# run, on the paper's channel (500 x 100 cells, d = 12, Re_0 = 40, Table I,
+# lambda = 150, examples/dense_channel/in.dense_channel), with the fixed
+# sub-cycle and with the adaptive one (one DEM step per LBM step unless a
+# Hertz contact can start within it):
+#   main job   phi = 10 %, lattice frame 0.55 U_max (scripts/main_job.sh)
+#   phi0.10    phi = 10 %, the deck's frame (0.75 U_max)
+#   phi0.30    phi = 30 %, the deck's frame
+# Each case runs STEPS LBM steps from its packing (seed 1); the fix's
+# end-of-run time split is summed over the run's chunks
+# (split_table.py). Ratios are taken within one run: wall time over the
+# fluid kernel's time of that run. Then the two sub-cycles against each
+# other over SEEDS packings (<|y_r|> and P_f after STEPS LBM steps): the
+# dense suspension is chaotic, so the comparison is of their spread, not
+# of single runs. And the lone disk of examples/single_particle_migration
+# (d = 12, 20000 LBM steps), with and without the adaptive sub-cycle.
+# Writes benchmarks/results/coupling_split.csv and .md.
 #
-#   bash benchmarks/coupling/run_split.sh [STEPS, default 3000]
+#   bash benchmarks/coupling/run_split.sh [STEPS, default 3000] [SEEDS, default 3]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 steps=${1:-3000}
+seeds=${2:-3}
 bin=${LBDEM_BIN:-$top/build/fix_lbm_coupling}
 [ -x "$bin/lbdem" ] || bash "$top/scripts/build.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+deck=$top/examples/dense_channel/in.dense_channel
 csv=$top/benchmarks/results/coupling_split.csv
-echo "case,phi,adaptive,lbm_steps,wall_s,kernel,exchange,links,mapping,forces,lubrication,dem_rest" > "$csv"
-for phi in 0.01 0.10 0.30; do
-  name=phi$phi
-  LBDEM_BIN=$bin bash "$top/examples/dense_channel/run_case.sh" "$work/$name" "$phi" 12 40 "$steps" 1 > "$work/$name.log" 2>&1
-  echo "$name,$phi,no,$steps,$(/usr/bin/python3 "$here/../time_split.py" "$work/$name/screen.txt")" >> "$csv"
-  echo "$name: $(grep "time split:" "$work/$name/screen.txt" | tail -1)"
+echo "case,phi,frame,adaptive,seed,lbm_steps_asked,$(/usr/bin/python3 -c "import sys; sys.path.insert(0, '$here'); import split_table; print(split_table.HEADER)")" > "$csv"
+
+# run_dense NAME PHI FRAME ADAPTIVE SEED
+run_dense() {
+  local name=$1 phi=$2 frame=$3 adaptive=$4 seed=$5
+  local dir=$work/${name}_a${adaptive}_s${seed}
+  mkdir -p "$dir"
+  bash "$top/examples/dense_channel/pack_case.sh" "$dir/particles.data" "$phi" 12 "$seed" > /dev/null
+  (cd "$dir" && "$bin/lbdem" -in "$deck" -log none -screen screen.txt -var data particles.data -var Re0 40 \
+     -var lbm_steps "$steps" -var dump_every "$steps" -var fields_every 0 -var frame "$frame" \
+     -var adaptive "$adaptive" > /dev/null)
+  echo "$name,$phi,$frame,$adaptive,$seed,$steps,$(/usr/bin/python3 "$here/split_table.py" "$dir/screen.txt")" >> "$csv"
+  echo "$name adaptive $adaptive seed $seed: $(tail -1 "$csv")"
+}
+for seed in $(seq 1 "$seeds"); do
+  for adaptive in 0 1; do
+    run_dense main_job 0.1 0.55 $adaptive "$seed"
+    run_dense phi0.10 0.1 0.75 $adaptive "$seed"
+    run_dense phi0.30 0.3 0.75 $adaptive "$seed"
+  done
 done
-# Adaptive sub-cycle on a lone disk: total wall time and LBM steps over the chunks.
+
+# The lone disk, in chunks of 1500 DEM steps (an adaptive LBM step may take
+# one DEM step or lambda).
 for adaptive in no yes; do
-  name=lone_disk_adaptive_$adaptive
-  mkdir -p "$work/$name"
-  (cd "$work/$name" && "$bin/lbdem" -in "$top/examples/single_particle_migration/in.migration" -log none \
+  dir=$work/lone_disk_$adaptive
+  mkdir -p "$dir"
+  (cd "$dir" && "$bin/lbdem" -in "$top/examples/single_particle_migration/in.migration" -log none \
      -screen screen.txt -var d 12 -var y0 40 -var lambda 150 -var adaptive "$adaptive" -var chunk 1500 \
      -var lbm_steps 20000 -var every 1000 > /dev/null)
-  lbm=$(grep "run done:" "$work/$name/screen.txt" | sed -E 's/.*run done: ([0-9]+) LBM steps.*/\1/' | awk '{s += $1} END {print s}')
-  wall=$(grep "time split:" "$work/$name/screen.txt" | sed -E 's/.*split: ([0-9.e+-]+) s in all.*/\1/' | awk '{s += $1} END {print s}')
-  echo "$name,0,$adaptive,$lbm,$wall,,,,,,," >> "$csv"
-  echo "$name: $lbm LBM steps in $wall s"
+  a=$([ "$adaptive" = yes ] && echo 1 || echo 0)
+  echo "lone_disk,0,0,$a,1,20000,$(/usr/bin/python3 "$here/split_table.py" "$dir/screen.txt")" >> "$csv"
+  echo "lone disk adaptive $adaptive: $(tail -1 "$csv")"
 done
-/usr/bin/python3 - "$csv" > "$top/benchmarks/results/coupling_split.md" <<'PY'
-import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
-print("| case | LBM steps | wall [s] | s per LBM step | kernel % | ghost % | links % | mapping % | forces % | lubrication % | DEM and rest % |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
-per = {}
-for r in rows:
-    w, n = float(r["wall_s"]), int(r["lbm_steps"])
-    per[r["case"]] = w / n
-    cells = [r[k] or "-" for k in ("kernel", "exchange", "links", "mapping", "forces", "lubrication", "dem_rest")]
-    print("| %s | %d | %.1f | %.2e | %s |" % (r["case"], n, w, w / n, " | ".join(cells)))
-if "lone_disk_adaptive_no" in per and "lone_disk_adaptive_yes" in per:
-    print("\nAdaptive sub-cycle on the lone disk: x%.2f per LBM step." % (
-        per["lone_disk_adaptive_no"] / per["lone_disk_adaptive_yes"]))
-PY
+
+/usr/bin/python3 "$here/split_report.py" "$csv" > "$top/benchmarks/results/coupling_split.md"
 cat "$top/benchmarks/results/coupling_split.md"

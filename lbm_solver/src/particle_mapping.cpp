@@ -2,8 +2,10 @@
 // step, see particles.h).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <unordered_map>
 
+#include "lbm/pair_search.h"
 #include "lbm/particles.h"
 #include "momentum_exchange.h"
 
@@ -30,6 +32,7 @@ ParticleCoupling::ParticleCoupling(Lattice& lattice, CouplingOptions options)
   for (int i = 0; i < q_; ++i) {
     c_[std::size_t(i)] = lattice.velocity(i);
     w_[std::size_t(i)] = lattice.weight(i);
+    offset_[std::size_t(i)] = grid_.offset(c_[std::size_t(i)]);
   }
 }
 
@@ -164,17 +167,36 @@ void ParticleCoupling::cover_cells(const std::vector<Particle>& particles) {
 // until it blows up. Such cells are covered by the nearest particle.
 void ParticleCoupling::cover_trapped_cells(const std::vector<Particle>& particles) {
   const int Q = q_;
-  const auto& cv = c_;
   const CellFlag* flags = lattice_.flag_data();
   // Ghost cells count too: their owner comes from the images, their wall
   // flag from the faces.
-  auto solid = [&](int x, int y, int z) {
-    const std::int64_t n = grid_.index(x, y, z);
+  auto solid = [&](std::int64_t n) {
     return owner_[std::size_t(n)] >= 0 || flags[n] == CellFlag::Wall || flags[n] == CellFlag::MovingWall;
   };
+  // A cell outside one sphere or disk cannot have all its neighbours inside
+  // it (it lies between two opposite neighbours, and the body is convex),
+  // so a trapped cell touches two bodies: only particles within a few cells
+  // of another particle or of a wall are searched. Their surfaces are then
+  // at most 2 sqrt 2 apart; the margin of 4 also covers a trapped cell that
+  // makes its neighbour trapped.
+  const double margin = 4.0;
+  std::vector<char> near(particles.size(), 0);
+  std::vector<std::array<double, 3>> centres;
+  double rmax = 0.0;
+  for (const Particle& p : particles) {
+    centres.push_back(p.x);
+    rmax = std::max(rmax, p.radius);
+  }
+  lbm::any_pair_within(centres, 2.0 * rmax + margin, dim_, [&](std::size_t i, std::size_t j) {
+    double d2 = 0.0;
+    for (int a = 0; a < dim_; ++a) d2 += (centres[i][a] - centres[j][a]) * (centres[i][a] - centres[j][a]);
+    const double reach = particles[i].radius + particles[j].radius + margin;
+    if (d2 < reach * reach) near[i] = near[j] = 1;
+    return false;
+  });
   for (std::size_t k = 0; k < particles.size(); ++k) {
     const Particle& p = particles[k];
-    if (!near_other_solid(std::int32_t(k), bounding_box(p, false))) continue;
+    if (!near[k] && !wall_near(bounding_box(p, false), int(std::ceil(margin)))) continue;
     CellBox b = bounding_box(p, false);
     for (int a = 0; a < dim_; ++a) {
       const int n = a == 0 ? grid_.nx : a == 1 ? grid_.ny : grid_.nz;
@@ -182,20 +204,20 @@ void ParticleCoupling::cover_trapped_cells(const std::vector<Particle>& particle
       b.hi[a] = std::min(b.hi[a] + 1, n - 1);
     }
     for (int z = b.lo[2]; z <= b.hi[2]; ++z)
-      for (int y = b.lo[1]; y <= b.hi[1]; ++y)
+      for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
+        const std::int64_t row = grid_.index(0, y, z);
         for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
-          const std::int64_t c = grid_.index(x, y, z);
-          if (owner_[std::size_t(c)] >= 0 || flags[c] == CellFlag::Wall || flags[c] == CellFlag::MovingWall)
-            continue;
+          const std::int64_t c = row + x;
+          if (solid(c)) continue;
           bool trapped = true;
-          for (int i = 1; i < Q && trapped; ++i) trapped = solid(x + cv[i][0], y + cv[i][1], z + cv[i][2]);
+          for (int i = 1; i < Q && trapped; ++i) trapped = solid(c + offset_[std::size_t(i)]);
           if (!trapped) continue;
           // The nearest of the particles around it takes it (by the same
           // geometric rule as overlaps, so the choice does not depend on
           // which particle's box found the cell first).
           std::int32_t best = -1;
           for (int i = 1; i < Q; ++i) {
-            const std::int32_t o = owner_[std::size_t(grid_.index(x + cv[i][0], y + cv[i][1], z + cv[i][2]))];
+            const std::int32_t o = owner_[std::size_t(c + offset_[std::size_t(i)])];
             if (o >= 0 && (best < 0 || covers_first(particles[std::size_t(o)], particles[std::size_t(best)], x, y, z)))
               best = o;
           }
@@ -204,31 +226,25 @@ void ParticleCoupling::cover_trapped_cells(const std::vector<Particle>& particle
           ++stats_.trapped_cells;
           ++stats_.covered_cells;  // the loop runs over interior cells only
         }
+      }
   }
 }
 
-// Whether a wall cell or a cell of another particle (or image) lies within
-// three cells of particle k's box. A cell outside one sphere or disk cannot
-// have all its neighbours inside it (it lies between two opposite
-// neighbours, and the body is convex), so a trapped cell touches at least
-// two bodies; a particle with no other solid within two cells of its box
-// has none, and one more cell covers a trapped cell that makes its own
-// neighbour trapped. Most particles of a suspension are skipped this way.
-bool ParticleCoupling::near_other_solid(std::int32_t k, CellBox b) const {
+// Whether a wall cell lies within `margin` cells of the box (the ghost
+// layer included: box faces are walls there).
+bool ParticleCoupling::wall_near(CellBox b, int margin) const {
   const CellFlag* flags = lattice_.flag_data();
   const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
   for (int a = 0; a < dim_; ++a) {
-    b.lo[a] = std::max(b.lo[a] - 3, -1);
-    b.hi[a] = std::min(b.hi[a] + 3, n[a]);
+    b.lo[a] = std::max(b.lo[a] - margin, -1);
+    b.hi[a] = std::min(b.hi[a] + margin, n[a]);
   }
+  const std::size_t length = std::size_t(b.hi[0] - b.lo[0] + 1);
   for (int z = b.lo[2]; z <= b.hi[2]; ++z)
     for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
-      const std::int64_t row = grid_.index(0, y, z);
-      for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
-        const std::int32_t o = owner_[std::size_t(row + x)];
-        const CellFlag f = flags[row + x];
-        if ((o >= 0 && o != k) || f == CellFlag::Wall || f == CellFlag::MovingWall) return true;
-      }
+      const CellFlag* row = flags + grid_.index(b.lo[0], y, z);
+      if (std::memchr(row, int(CellFlag::Wall), length) || std::memchr(row, int(CellFlag::MovingWall), length))
+        return true;
     }
   return false;
 }
@@ -321,12 +337,17 @@ void ParticleCoupling::build_links(const std::vector<Particle>& particles) {
   link_arm_.clear();
   const int Q = q_;
   const CellFlag* flags = lattice_.flag_data();
+  const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
   for (std::size_t k = 0; k < particles.size(); ++k) {
     const Particle& p = particles[k];
     // Cells deeper than the longest lattice vector (sqrt 2) have no fluid
     // neighbour: skip them without looking.
     const double deep = std::max(0.0, p.radius - 1.5);
     const CellBox b = bounding_box(p, true);
+    // A box two cells clear of the block's faces reaches no ghost cell with
+    // its links or the cells behind them: no coordinate checks there.
+    bool clear = true;
+    for (int a = 0; a < dim_; ++a) clear = clear && b.lo[a] >= 2 && b.hi[a] <= n[a] - 3;
     for (int z = b.lo[2]; z <= b.hi[2]; ++z)
       for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
         // The row's middle cells, well inside the deep core, are skipped
@@ -337,21 +358,22 @@ void ParticleCoupling::build_links(const std::vector<Particle>& particles) {
         const double half = core2 > 0.0 ? std::sqrt(core2) - 1.0 : -1.0;
         const int skip_lo = half > 0.0 ? int(std::ceil(p.x[0] - 0.5 - half)) : b.hi[0] + 1;
         const int skip_hi = half > 0.0 ? int(std::floor(p.x[0] - 0.5 + half)) : b.hi[0];
+        const std::int64_t row = grid_.index(0, y, z);
         for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
           if (x == skip_lo) x = skip_hi + 1;
           if (x > b.hi[0]) break;
-          const std::int64_t s = grid_.index(x, y, z);
+          const std::int64_t s = row + x;
           if (owner_[std::size_t(s)] != std::int32_t(k)) continue;
-          const std::array<double, 3> cs = cell_centre(x, y, z);
-          double d2 = 0.0;
-          for (int a = 0; a < dim_; ++a) d2 += (cs[a] - p.x[a]) * (cs[a] - p.x[a]);
+          const double dx = x + 0.5 - p.x[0];
+          double d2 = dx * dx + dy * dy;
+          if (dim_ == 3) d2 += dz * dz;
           if (d2 < deep * deep) continue;
           for (int i = 1; i < Q; ++i) {
             const std::array<int, 3>& ci = c_[std::size_t(i)];
-            const int fx = x - ci[0], fy = y - ci[1], fz = z - ci[2];
-            if (!grid_.interior(fx, fy, fz)) continue;
-            const std::int64_t f = grid_.index(fx, fy, fz);
+            if (!clear && !grid_.interior(x - ci[0], y - ci[1], z - ci[2])) continue;
+            const std::int64_t f = s - offset_[std::size_t(i)];
             if (flags[f] != CellFlag::Fluid) continue;
+            const int fx = x - ci[0], fy = y - ci[1], fz = z - ci[2];
             // Ladd's boundary node: the middle of the link; with the linear
             // boundary, where the surface crosses it.
             const std::array<double, 3> from = {fx + 0.5, fy + 0.5, dim_ == 3 ? fz + 0.5 : 0.0};
@@ -370,10 +392,11 @@ void ParticleCoupling::build_links(const std::vector<Particle>& particles) {
               // image's fluid flag was mirrored this step, and the link pass
               // finds the population there in the ghost layer (link_passes.h),
               // so rank grids and periodic faces interpolate like the interior.
-              const int bx = fx - ci[0], by = fy - ci[1], bz = fz - ci[2];
-              const std::int64_t b = grid_.index(bx, by, bz);
-              const bool fluid = grid_.interior(bx, by, bz) ? flags[b] == CellFlag::Fluid : mirrored_fluid(b);
-              if (fluid) link.behind = b;
+              const std::int64_t behind = f - offset_[std::size_t(i)];
+              const bool fluid = clear || grid_.interior(fx - ci[0], fy - ci[1], fz - ci[2])
+                                     ? flags[behind] == CellFlag::Fluid
+                                     : mirrored_fluid(behind);
+              if (fluid) link.behind = behind;
             }
             link_owner_.push_back(std::int32_t(k));
             link_arm_.push_back({at[0] - p.x[0], at[1] - p.x[1], dim_ == 3 ? at[2] - p.x[2] : 0.0});

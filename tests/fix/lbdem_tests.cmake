@@ -96,6 +96,14 @@ lbdem_deck_test(lbdem_bad_unstable ${lbdem_decks}/in.bad_unstable failure PATTER
   "ERROR: Fix lb/mbb: LBM unstable at step [0-9]+, cell \\([0-9]+, [0-9]+, 0\\): Mach number"
   "exceeds the limit 0.3"
   "DEM step [0-9]+, cell centre at \\([-0-9.e]+, [-0-9.e]+, 0\\) m")
+# The same blow-up in a run that ends between two watchdog checks (at LBM
+# step 250, Mach 0.35; the last check at 200 saw 0.28): the end of the run
+# is checked too.
+lbdem_deck_test(lbdem_bad_unstable_short_run ${lbdem_decks}/in.bad_unstable failure PATTERNS
+  "ERROR: Fix lb/mbb: LBM unstable at step 250, cell \\([0-9]+, [0-9]+, 0\\): Mach number"
+  VARS steps 250)
+lbdem_deck_test(lbdem_bad_second_fix ${lbdem_decks}/in.bad_second_fix failure PATTERNS
+  "a second fix lb/mbb \\(lb2\\) beside fix lb: one lattice per box; unfix lb first")
 lbdem_deck_test(lbdem_bad_init_flow ${lbdem_decks}/in.bad_init_flow failure PATTERNS
   "init_flow couette needs one axis with walls on both faces \\('boundary f'\\), at least one of them moving \\(wall_velocity\\)")
 lbdem_deck_test(lbdem_bad_init_flow_poiseuille ${lbdem_decks}/in.bad_init_flow failure PATTERNS
@@ -105,6 +113,16 @@ lbdem_deck_test(lbdem_init_poiseuille ${lbdem_decks}/in.init_poiseuille success 
   "init_flow poiseuille check: PASS")
 lbdem_deck_test(lbdem_bad_gravity ${lbdem_decks}/in.bad_gravity failure PATTERNS
   "gravity -9.81 m/s\\^2 along the walled y axis is -0.392 lattice units: the fluid's hydrostatic density would vary by 3 g L = 24.7 of rho_f across its 21 cells \\(at most 0.1\\)")
+lbdem_deck_test(lbdem_bad_overlap_wall ${lbdem_decks}/in.bad_overlap_wall failure PATTERNS
+  "atom 1 \\(radius 0.0003 m\\) at \\(0.0002, 0.0001, 0\\) m overlaps the wall at y = 0 m by 0.0002 m")
+lbdem_deck_test(lbdem_bad_pair_overlap ${lbdem_decks}/in.bad_pair_overlap failure PATTERNS
+  "atoms 1 and 2 overlap by 0.0001 m at the start")
+lbdem_deck_test(lbdem_bad_lost_atom ${lbdem_decks}/in.bad_lost_atom failure PATTERNS
+  "1 of the 1 atoms of group all were lost between LBM steps [0-9]+ and [0-9]+ .*atom 1 last at \\(0.0002, ")
+lbdem_deck_test(lbdem_bad_fast_particle ${lbdem_decks}/in.bad_fast_particle failure PATTERNS
+  "atom 1 moves 100 cells per LBM step on the lattice \\(Mach 173 > mach_limit 0.5\\)")
+lbdem_deck_test(lbdem_tau_near_half ${lbdem_decks}/in.tau_near_half success PATTERNS
+  "WARNING: Fix lb/mbb: tau = 0.5000000006 is within 0.01 of 1/2")
 lbdem_deck_test(lbdem_bad_particles ${lbdem_decks}/in.bad_particles failure PATTERNS
   "a particle of diameter 0.0022 m does not fit between the walls 0.0021 m apart along y")
 

@@ -12,8 +12,10 @@
 #                              ranks differ by about 3e-12 without a restart,
 #                              as in the lbdem_mpi_* tests)
 #   lbdem_restart_inside_cycle the restart file written 17 DEM steps into a
-#                              sub-cycle (warned; a fresh one follows, as for
-#                              a second run command)
+#                              sub-cycle (the resumed run completes it, as a
+#                              second run command does)
+#   lbdem_run_split_inside_cycle  two run commands splitting a sub-cycle
+#                              make the LBM steps of one run
 #   lbdem_restart_adaptive     the same with the adaptive sub-cycle
 #   lbdem_restart_frame_*      the same with the lattice in a moving frame
 #                              (frame_velocity), 1 -> 1 and 1 -> 2 ranks
@@ -50,6 +52,11 @@ lbdem_restart_test(lbdem_restart_2to1 "2;1" "1;1" 1e-9)
 lbdem_restart_test(lbdem_restart_1to2 "1;1" "1;2" 1e-9)
 lbdem_restart_test(lbdem_restart_inside_cycle "1;1" "1;1" 1e-12 VARS inside 17)
 lbdem_restart_test(lbdem_restart_adaptive "1;1" "1;1" 1e-12 VARS inside 17 adaptive yes)
+# Two run commands that split a sub-cycle (17 DEM steps into one) make one
+# run: 2 x 150 LBM steps in 2 x 7500 DEM steps (a fresh sub-cycle per run
+# would lose the split one's LBM step: 299).
+lbdem_deck_test(lbdem_run_split_inside_cycle ${restart_decks}/in.restart_channel_2d success
+  PATTERNS "restart check: [^\n]* 300 15000\n" VARS part 0 inside 17)
 # The lattice in a moving frame (frame_velocity, 0.05 cells per LBM step
 # along x): disks cross the moving lattice's periodic face; on 1 rank, and
 # read on 2 (split along y, ghosts from the other rank).

@@ -160,7 +160,7 @@ class ParticleCoupling {
 
   void cover_cells(const std::vector<Particle>& particles);
   void cover_trapped_cells(const std::vector<Particle>& particles);
-  bool near_other_solid(std::int32_t k, CellBox box) const;
+  bool wall_near(CellBox box, int margin) const;
   void apply_transitions(const std::vector<Particle>& particles);
   void mirror_neighbour_state(bool needed);
   void refill(std::int64_t cell, int k);  // k = -1: the particle is gone
@@ -181,6 +181,7 @@ class ParticleCoupling {
   int q_;
   std::array<std::array<int, 3>, 32> c_{};
   std::array<double, 32> w_{};
+  std::array<std::int64_t, 32> offset_{};  // padded-index step of each direction
   // owner_[padded cell] = index into particles_ of the covering particle
   std::vector<std::int32_t> owner_, previous_owner_;
   std::vector<std::int64_t> covered_, previous_covered_;  // padded indices
