@@ -430,7 +430,8 @@ void FixLbMbb::advance_fluid_one_step()
   balance_gravity();
   mapping_meter_.stop(0);
   step_lattice();
-  if (lattice_->time() == run_first_lbm_step_ + 1) check_fluid_now();
+  // A run continuing the last one starts from a fluid checked at its end.
+  if (lattice_->time() == run_first_lbm_step_ + 1 && !fluid_checked_at_start_) check_fluid_now();
   forces_meter_.start();
   collect_link_forces();
   hand_forces_to_dem();
@@ -489,6 +490,7 @@ void FixLbMbb::fail_unstable(const lbm::StabilityError &e) const
 void FixLbMbb::post_run()
 {
   check_fluid_now();
+  fluid_checked_at_start_ = true;  // for the next run
   const long steps = lattice_->time() - run_first_lbm_step_;
   const double mlups = global_mlups(run_meter_);
   message(format("run done: %ld LBM steps (%ld in total, fluid time %.6g s), fluid kernel %.4g s, %.4g MLUPS",

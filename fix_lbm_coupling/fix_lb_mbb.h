@@ -164,6 +164,7 @@ class FixLbMbb : public Fix {
   void balance_gravity();           // fluid force opposing the particles' net weight
   void correct_fluid_mass();        // mass_correction: mean fluid density back to rho_0
   double fluid_volume_of(int i) const;  // volume of fluid atom i displaces [m^3]
+  std::array<double, 3> force_per_particle_volume() const;  // drive and buoyancy [N/m^3]
 
   // Output.
   void print_progress_header();
@@ -175,6 +176,7 @@ class FixLbMbb : public Fix {
   [[noreturn]] void fail_here(const std::string &text) const;
   [[noreturn]] void fail_unstable(const lbm::StabilityError &e) const;
   void check_fluid_now() const;  // the watchdog outside its interval
+  bool fluid_checked_at_start_ = false;  // the last run ended with a check
 
   lbdem::LbMbbOptions options_;
   std::optional<lbdem::UnitConverter> units_;

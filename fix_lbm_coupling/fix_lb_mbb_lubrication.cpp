@@ -37,13 +37,15 @@ void FixLbMbb::add_lubrication()
   for (int i = 0; i < nlocal; ++i) {
     LubricationState &s = lub_state_[std::size_t(i)];
     s.rate = 0.0;
+    std::array<double, 3> &k = lub_walls_[std::size_t(i)];
+    k = {0.0, 0.0, 0.0};
     if (!(atom->mask[i] & groupbit)) continue;
-    for (int a = 0; a < 3; ++a) s.w[a] = v[i][a] + dt * f[i][a] / atom->rmass[i];
-    lub_walls_[std::size_t(i)] = walls ? lbdem::wall_lubrication_coefficients(walls_, lubrication_, mu_, x[i],
-                                                                             atom->radius[i])
-                                       : std::array<double, 3>{0.0, 0.0, 0.0};
-    const std::array<double, 3> &k = lub_walls_[std::size_t(i)];
+    // Most particles are far from every wall: their coefficients are zero.
+    if (walls && lbdem::nearest_wall_gap(walls_, x[i], atom->radius[i]) < lubrication_.cutoff)
+      k = lbdem::wall_lubrication_coefficients(walls_, lubrication_, mu_, x[i], atom->radius[i]);
     s.rate = k[0] + k[1] + k[2];  // the sum S for now; the rate below
+    if (s.rate == 0.0 && !pairs) continue;
+    for (int a = 0; a < 3; ++a) s.w[a] = v[i][a] + dt * f[i][a] / atom->rmass[i];
   }
   if (pairs) {
     for (int ii = 0; ii < pair_list_->inum; ++ii) {
@@ -73,7 +75,7 @@ void FixLbMbb::add_lubrication()
     comm_mode_ = CommMode::Motion;
   }
   for (int i = 0; i < nlocal; ++i) {
-    if (!walls || !(atom->mask[i] & groupbit)) continue;
+    if (!walls || !(atom->mask[i] & groupbit) || lub_state_[std::size_t(i)].rate == 0.0) continue;
     const LubricationState &s = lub_state_[std::size_t(i)];
     const std::array<double, 3> F = lbdem::implicit_wall_force(lub_walls_[std::size_t(i)], s.w, s.rate);
     for (int a = 0; a < 3; ++a) f[i][a] += F[a];

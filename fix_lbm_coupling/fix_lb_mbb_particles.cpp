@@ -236,13 +236,9 @@ void FixLbMbb::choose_next_cycle()
 std::array<double, 3> FixLbMbb::contact_free_acceleration(int i) const
 {
   const double m = atom->rmass[i], volume = fluid_volume_of(i);
+  const std::array<double, 3> per_volume = force_per_particle_volume();
   std::array<double, 3> a{0.0, 0.0, 0.0};
-  for (int c = 0; c < 3; ++c) {
-    double f = hydro_[i][c] - options_.rho * volume * balanced_gravity_[std::size_t(c)];
-    if (options_.drive != lbdem::LbMbbOptions::Drive::None && c < geometry_.dimension)
-      f += options_.force[std::size_t(c)] * volume;
-    a[std::size_t(c)] = f / m + options_.gravity[std::size_t(c)];
-  }
+  for (std::size_t c = 0; c < 3; ++c) a[c] = (hydro_[i][c] + per_volume[c] * volume) / m + options_.gravity[c];
   return a;
 }
 
@@ -395,37 +391,42 @@ double FixLbMbb::held_force_total(int axis) const
 void FixLbMbb::post_force(int)
 {
   double **f = atom->f, **torque = atom->torque;
+  // The body force stands for a driving pressure gradient, -grad p = G,
+  // which pushes on the particles' volume as well: F = G V (the lattice's
+  // own pressure field has no mean gradient, so the momentum exchange
+  // cannot deliver this part). Buoyancy: the deck's fix gravity applies
+  // m g, the fluid pushes back with -rho_f V g along periodic axes.
+  const std::array<double, 3> per_volume = force_per_particle_volume();
+  const bool on_volume = per_volume != std::array<double, 3>{0.0, 0.0, 0.0};
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
+    const double *h = hydro_[i];
     for (int a = 0; a < 3; ++a) {
-      f[i][a] += hydro_[i][a];
-      torque[i][a] += hydro_[i][3 + a];
+      f[i][a] += h[a];
+      torque[i][a] += h[3 + a];
     }
-  }
-  if (options_.drive != lbdem::LbMbbOptions::Drive::None) {
-    // The body force stands for a driving pressure gradient, -grad p = G,
-    // which pushes on the particles' volume as well: F = G V. The lattice's
-    // own pressure field has no mean gradient (periodic), so the momentum
-    // exchange cannot deliver this part.
-    for (int i = 0; i < atom->nlocal; ++i) {
-      if (!(atom->mask[i] & groupbit)) continue;
-      const double volume = fluid_volume_of(i);
-      for (int a = 0; a < geometry_.dimension; ++a) f[i][a] += options_.force[a] * volume;
-    }
-  }
-  if (balanced_gravity_ != std::array<double, 3>{0.0, 0.0, 0.0}) {
-    // buoyancy: the deck's fix gravity applies m g, the fluid pushes back
-    for (int i = 0; i < atom->nlocal; ++i) {
-      if (!(atom->mask[i] & groupbit)) continue;
-      const double displaced = options_.rho * fluid_volume_of(i);
-      for (int a = 0; a < 3; ++a) f[i][a] -= displaced * balanced_gravity_[a];
-    }
+    if (!on_volume) continue;
+    const double volume = fluid_volume_of(i);
+    for (int a = 0; a < 3; ++a) f[i][a] += per_volume[std::size_t(a)] * volume;
   }
   // Last: the implicit lubrication takes every other force of the step
   // into the velocity it damps (fix_lb_mbb_lubrication.cpp).
   lubrication_meter_.start();
   add_lubrication();
   lubrication_meter_.stop(0);
+}
+
+// The force per volume of particle that the fix adds besides the fluid's
+// load: the drive G and the buoyancy -rho_f g along periodic axes [N/m^3].
+std::array<double, 3> FixLbMbb::force_per_particle_volume() const
+{
+  std::array<double, 3> per_volume{0.0, 0.0, 0.0};
+  for (int a = 0; a < 3; ++a) {
+    if (options_.drive != lbdem::LbMbbOptions::Drive::None && a < geometry_.dimension)
+      per_volume[std::size_t(a)] += options_.force[std::size_t(a)];
+    per_volume[std::size_t(a)] -= options_.rho * balanced_gravity_[std::size_t(a)];
+  }
+  return per_volume;
 }
 
 double FixLbMbb::fluid_volume_of(int i) const

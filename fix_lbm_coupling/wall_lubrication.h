@@ -14,6 +14,7 @@
 // Pure C++ (SI units throughout), so it is tested without LIGGGHTS.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -31,6 +32,13 @@ struct WallPlane {
 // Wall planes of the lattice: each non-periodic face of the box.
 std::vector<WallPlane> lattice_wall_planes(const lbm::Faces& faces, const std::array<double, 3>& box_lo,
                                            const std::array<double, 3>& box_hi, int dimension);
+
+// The smallest gap between the particle's surface and a wall [m].
+inline double nearest_wall_gap(const std::vector<WallPlane>& walls, const double x[3], double radius) {
+  double gap = 1e300;
+  for (const WallPlane& w : walls) gap = std::min(gap, (x[w.axis] - w.offset) * w.normal - radius);
+  return gap;
+}
 
 // Per axis, the summed coefficient K [kg/s] of the walls across it at the
 // particle's gaps (zero above the cut-off).

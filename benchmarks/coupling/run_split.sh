@@ -13,9 +13,11 @@
 # fluid kernel's time of that run. Then the two sub-cycles against each
 # other over SEEDS packings (<|y_r|> and P_f after STEPS LBM steps): the
 # dense suspension is chaotic, so the comparison is of their spread, not
-# of single runs. And the lone disk of examples/single_particle_migration
+# of single runs; and the disks' final positions, fixed against adaptive,
+# beside the change another lattice frame makes. And the lone disk of examples/single_particle_migration
 # (d = 12, 20000 LBM steps), with and without the adaptive sub-cycle.
-# Writes benchmarks/results/coupling_split.csv and .md.
+# Writes benchmarks/results/coupling_split.csv, coupling_positions.csv and
+# coupling_split.md.
 #
 #   bash benchmarks/coupling/run_split.sh [STEPS, default 3000] [SEEDS, default 3]
 set -euo pipefail
@@ -51,6 +53,18 @@ for seed in $(seq 1 "$seeds"); do
   done
 done
 
+# How far the adaptive sub-cycle moves the disks, against how far another
+# lattice frame moves them (a change of the discretisation, not of the
+# physics): RMS of the difference in y / D between the final positions.
+positions=$top/benchmarks/results/coupling_positions.csv
+echo "seed,comparison,rms_dy_over_D" > "$positions"
+for seed in $(seq 1 "$seeds"); do
+  for case in main_job phi0.10 phi0.30; do
+    echo "$seed,$case fixed vs adaptive,$(/usr/bin/python3 "$here/position_change.py" "$work/${case}_a0_s$seed/final.dump" "$work/${case}_a1_s$seed/final.dump")" >> "$positions"
+  done
+  echo "$seed,frame 0.55 vs 0.75 (fixed),$(/usr/bin/python3 "$here/position_change.py" "$work/main_job_a0_s$seed/final.dump" "$work/phi0.10_a0_s$seed/final.dump")" >> "$positions"
+done
+
 # The lone disk, in chunks of 1500 DEM steps (an adaptive LBM step may take
 # one DEM step or lambda).
 for adaptive in no yes; do
@@ -64,5 +78,5 @@ for adaptive in no yes; do
   echo "lone disk adaptive $adaptive: $(tail -1 "$csv")"
 done
 
-/usr/bin/python3 "$here/split_report.py" "$csv" > "$top/benchmarks/results/coupling_split.md"
+/usr/bin/python3 "$here/split_report.py" "$csv" "$positions" > "$top/benchmarks/results/coupling_split.md"
 cat "$top/benchmarks/results/coupling_split.md"

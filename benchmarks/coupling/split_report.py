@@ -1,7 +1,8 @@
 """The coupled step's time split and the adaptive sub-cycle's saving, as a
 Markdown page, from the CSV that run_split.sh writes:
 
-    /usr/bin/python3 benchmarks/coupling/split_report.py benchmarks/results/coupling_split.csv
+    /usr/bin/python3 benchmarks/coupling/split_report.py benchmarks/results/coupling_split.csv \
+        [benchmarks/results/coupling_positions.csv]
 """
 import csv
 import datetime
@@ -64,6 +65,18 @@ for case in cases:
         case, len(sel["1"]), statistics.mean(per["0"]), statistics.mean(per["1"]),
         statistics.mean(per["0"]) / statistics.mean(per["1"]), statistics.mean(ratio),
         spread(yr["0"]), spread(yr["1"]), spread(pf["0"]), spread(pf["1"])))
+if len(sys.argv) > 2:
+    moved = {}
+    for r in csv.DictReader(open(sys.argv[2])):
+        moved.setdefault(r["comparison"], []).append(float(r["rms_dy_over_D"]))
+    print()
+    print("How far the disks end apart (RMS of the difference in y / D of each disk after the run), per seed: the "
+          "adaptive sub-cycle against the fixed one, beside another lattice frame against the main job's.")
+    print()
+    print("| comparison | RMS dy / D per seed |")
+    print("|---|---|")
+    for name, values in moved.items():
+        print("| %s | %s |" % (name, ", ".join("%.2g" % v for v in values)))
 lone = {r["adaptive"]: r for r in rows if r["case"] == "lone_disk"}
 if "0" in lone and "1" in lone:
     a, b = lone["0"], lone["1"]
