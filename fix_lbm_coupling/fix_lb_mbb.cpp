@@ -152,10 +152,16 @@ void FixLbMbb::build_lattice()
   // Body force density: G [N/m^3] -> G dt^2 / (rho_f dx) (unit_converter.h).
   for (int a = 0; a < 3; ++a) lattice_force_[a] = units_->force_density_to_lattice(options_.force[a]);
   // Gravity along walled axes: the fluid's weight, held by its hydrostatic
-  // pressure; along periodic axes it is balanced per LBM step instead.
+  // pressure (or, with fluid_weight no, a weightless fluid and the
+  // particles' buoyancy in its place: the hydrostatic pressure's push on a
+  // particle is exactly rho_f V g); along periodic axes it is balanced per
+  // LBM step instead.
   for (int a = 0; a < 3; ++a) {
     if (options_.gravity[a] == 0.0) continue;
-    if (a < geometry_.dimension && geometry_.faces[2 * a].kind != lbm::FaceBoundary::Periodic) {
+    const bool walled = a < geometry_.dimension && geometry_.faces[2 * a].kind != lbm::FaceBoundary::Periodic;
+    if (walled && !options_.fluid_weight) {
+      buoyancy_gravity_[a] = options_.gravity[a];
+    } else if (walled) {
       const double g_lattice = units_->force_density_to_lattice(options_.rho * options_.gravity[a]);
       lattice_force_[a] += g_lattice;
       // The weakly compressible fluid holds its weight by a density
@@ -171,8 +177,9 @@ void FixLbMbb::build_lattice()
       if (variation > 0.01)
         warning(format("gravity along the %c axis: the fluid's hydrostatic density varies by %.3g of rho_f "
                        "across the box (compressibility error of that order)", axis_name[a], variation));
-    } else
-      balanced_gravity_[a] = options_.gravity[a];
+    } else {
+      balanced_gravity_[a] = buoyancy_gravity_[a] = options_.gravity[a];
+    }
   }
   if (geometry_.dimension == 2 && lattice_force_[2] != 0.0)
     fail(format("force has a z component (%g N/m^3) in a 2D (D2Q9) simulation", options_.force[2]));
@@ -279,10 +286,14 @@ void FixLbMbb::report_setup()
   message(drive);
   const std::array<double, 3> &grav = options_.gravity;
   if (grav != std::array<double, 3>{0.0, 0.0, 0.0})
-    message(format("gravity (%g, %g, %g) m/s^2: the fluid's weight rho_f g along walled axes is in the lattice "
-                   "force (now (%.6g, %.6g, %.6g) lattice units); along periodic axes the particles get their "
-                   "buoyancy and the fluid the opposite of their net weight",
-                   grav[0], grav[1], grav[2], lattice_force_[0], lattice_force_[1], lattice_force_[2]));
+    message(format("gravity (%g, %g, %g) m/s^2: %s (now (%.6g, %.6g, %.6g) lattice units); along periodic axes "
+                   "the particles get their buoyancy and the fluid the opposite of their net weight",
+                   grav[0], grav[1], grav[2],
+                   options_.fluid_weight ? "the fluid's weight rho_f g along walled axes is in the lattice force"
+                                         : "fluid_weight no: the fluid is weightless along walled axes and the "
+                                           "particles get their buoyancy -rho_f V g there; the pressure field "
+                                           "has no hydrostatic part",
+                   lattice_force_[0], lattice_force_[1], lattice_force_[2]));
 
   if (frame_.moving()) {
     const std::array<double, 3> &U = options_.frame_velocity, &u = frame_.velocity();
@@ -358,6 +369,7 @@ void FixLbMbb::init()
   check_timestep();
   check_particles();
   check_force_order();
+  check_gravity_matches_deck();
   if (options_.lub_pairs) request_pair_list();
 }
 

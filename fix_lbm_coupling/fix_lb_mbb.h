@@ -121,6 +121,7 @@ class FixLbMbb : public Fix {
   void remember_group_atoms();
   void check_no_atoms_lost();
   void check_start_overlaps() const;
+  void check_gravity_matches_deck() const;
   struct SeenAtom {
     long tag;
     double x[3];  // [m], at the last LBM step
@@ -228,6 +229,9 @@ class FixLbMbb : public Fix {
   // particles, the opposite net weight on the fluid); the others act on
   // the fluid as rho_f g.
   std::array<double, 3> balanced_gravity_{0.0, 0.0, 0.0};
+  // Gravity whose buoyancy -rho_f V g the fix adds to each particle: the
+  // periodic axes' and, with fluid_weight no, the walled axes' too.
+  std::array<double, 3> buoyancy_gravity_{0.0, 0.0, 0.0};
 
   lbdem::ThroughputMeter interval_meter_;  // since the last progress line
   lbdem::ThroughputMeter run_meter_;       // since the start of the run

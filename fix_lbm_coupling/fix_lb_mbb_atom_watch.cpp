@@ -4,7 +4,7 @@
 // runs on with the rest. The fix counts its group every LBM step (one
 // integer sum) and stops, naming the lost atoms and where they were last
 // seen; and it refuses particles that overlap a lattice wall or each other
-// when the first run starts.
+// when the first run starts. And the fluid's gravity must be the deck's.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -12,7 +12,9 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "fix_gravity.h"
 #include "fix_lb_mbb.h"
+#include "modify.h"
 #include "group.h"
 #include "lbm/pair_search.h"
 #include "text_format.h"
@@ -124,4 +126,35 @@ void FixLbMbb::check_start_overlaps() const
                        x[i][2], x[j][0], x[j][1], x[j][2]));
     return false;
   });
+}
+
+// The `gravity` keyword says what the deck's fix gravity applies to the
+// particles, so that the fluid can match it (buoyancy, the fluid's weight):
+// without it, or with another value, the particles would settle through a
+// fluid that pushes back wrongly.
+void FixLbMbb::check_gravity_matches_deck() const
+{
+  std::array<double, 3> deck{0.0, 0.0, 0.0};
+  std::string ids;
+  for (int i = 0; i < modify->nfix; ++i) {
+    if (std::string(modify->fix[i]->style) != "gravity") continue;
+    double g[3] = {0.0, 0.0, 0.0};
+    static_cast<FixGravity *>(modify->fix[i])->get_gravity(g);
+    for (int a = 0; a < 3; ++a) deck[std::size_t(a)] += g[a];
+    ids += std::string(ids.empty() ? "" : ", ") + modify->fix[i]->id;
+  }
+  const std::array<double, 3> &mine = options_.gravity;
+  double scale = 0.0, diff = 0.0;
+  for (std::size_t a = 0; a < 3; ++a) {
+    scale = std::max({scale, std::fabs(deck[a]), std::fabs(mine[a])});
+    diff = std::max(diff, std::fabs(deck[a] - mine[a]));
+  }
+  if (diff <= 1e-9 * scale) return;
+  if (ids.empty())
+    fail(format("gravity (%g, %g, %g) m/s^2, but the deck has no fix gravity: the particles would get "
+                "buoyancy without weight; add 'fix ID group gravity ...' or drop the keyword",
+                mine[0], mine[1], mine[2]));
+  fail(format("the deck's fix gravity (%s) applies (%g, %g, %g) m/s^2 to the particles, but fix lb/mbb has "
+              "gravity (%g, %g, %g): give 'gravity %g %g %g' so that the fluid matches it",
+              ids.c_str(), deck[0], deck[1], deck[2], mine[0], mine[1], mine[2], deck[0], deck[1], deck[2]));
 }

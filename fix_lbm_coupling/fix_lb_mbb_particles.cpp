@@ -417,14 +417,14 @@ void FixLbMbb::post_force(int)
 }
 
 // The force per volume of particle that the fix adds besides the fluid's
-// load: the drive G and the buoyancy -rho_f g along periodic axes [N/m^3].
+// load: the drive G and the buoyancy -rho_f g (buoyancy_gravity_) [N/m^3].
 std::array<double, 3> FixLbMbb::force_per_particle_volume() const
 {
   std::array<double, 3> per_volume{0.0, 0.0, 0.0};
   for (int a = 0; a < 3; ++a) {
     if (options_.drive != lbdem::LbMbbOptions::Drive::None && a < geometry_.dimension)
       per_volume[std::size_t(a)] += options_.force[std::size_t(a)];
-    per_volume[std::size_t(a)] -= options_.rho * balanced_gravity_[std::size_t(a)];
+    per_volume[std::size_t(a)] -= options_.rho * buoyancy_gravity_[std::size_t(a)];
   }
   return per_volume;
 }

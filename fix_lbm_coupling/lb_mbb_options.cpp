@@ -12,11 +12,25 @@ namespace lbdem {
 
 namespace {
 
-const char* const known_keywords =
-    "dx, rho, nu, tau, dt, gradP, force, lattice, collision, magic, subcycle, mach_limit, thermo, "
-    "refill, exchange, force_average, lubrication, lub_cutoff, lub_min_gap, threads, gravity, wall_velocity, "
-    "fields, fields_dir, fields_units, contact_steps, contact_velocity, adaptive, lub_pairs, init_flow, "
-    "gauge_pressure, mass_correction, checkpoint, checkpoint_file, restart_from, particle_boundary, frame_velocity";
+// Every keyword the parser knows, in the order of the doc page's table.
+const char* const keywords[] = {
+    "dx", "rho", "nu", "tau", "dt", "gradP", "force", "lattice", "collision", "magic", "subcycle",
+    "contact_steps", "adaptive", "contact_velocity", "mach_limit", "thermo", "refill", "exchange",
+    "particle_boundary", "force_average", "lubrication", "lub_cutoff", "lub_min_gap", "lub_pairs", "threads",
+    "mass_correction", "gravity", "fluid_weight", "frame_velocity", "wall_velocity", "init_flow",
+    "gauge_pressure", "fields", "fields_dir", "fields_units", "checkpoint", "checkpoint_file", "restart_from"};
+
+bool known(const std::string& key) {
+  for (const char* k : keywords)
+    if (key == k) return true;
+  return false;
+}
+
+std::string keyword_list() {
+  std::string list;
+  for (const char* k : keywords) list += std::string(list.empty() ? "" : ", ") + k;
+  return list;
+}
 
 [[noreturn]] void fail(const std::string& message) { throw InputError(message); }
 
@@ -73,17 +87,8 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
     int count = 1;
     if (key == "force" || key == "gravity" || key == "frame_velocity") count = 3;
     else if (key == "wall_velocity") count = 4;
-    else if (key != "dx" && key != "rho" && key != "nu" && key != "tau" && key != "dt" &&
-             key != "gradP" && key != "lattice" && key != "collision" && key != "magic" &&
-             key != "subcycle" && key != "mach_limit" && key != "thermo" && key != "refill" &&
-             key != "exchange" && key != "force_average" && key != "lubrication" &&
-             key != "lub_cutoff" && key != "lub_min_gap" && key != "threads" &&
-             key != "wall_velocity" && key != "fields" && key != "fields_dir" &&
-             key != "fields_units" && key != "contact_steps" && key != "contact_velocity" &&
-             key != "adaptive" && key != "lub_pairs" && key != "init_flow" && key != "gauge_pressure" && key != "mass_correction" &&
-             key != "checkpoint" && key != "checkpoint_file" && key != "restart_from" &&
-             key != "particle_boundary" && key != "frame_velocity")
-      fail("unknown keyword " + quoted(key) + " (keywords: " + known_keywords + ")");
+    else if (!known(key))
+      fail("unknown keyword " + quoted(key) + " (keywords: " + keyword_list() + ")");
     if (!seen.insert(key).second && key != "wall_velocity")
       fail("keyword " + quoted(key) + " is given twice");
     if (words.size() - i - 1 < std::size_t(count)) {
@@ -177,6 +182,8 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
       o.lub_pairs = yes_no(key, v);
     } else if (key == "adaptive") {
       o.adaptive = yes_no(key, v);
+    } else if (key == "fluid_weight") {
+      o.fluid_weight = yes_no(key, v);
     } else if (key == "contact_steps") {
       const long n = parse_integer(key, v);
       if (n < 1 || n > 100000) fail("contact_steps = " + v + " must be an integer >= 1 (DEM steps per Hertz contact)");

@@ -47,6 +47,12 @@
 //                 and the fluid the opposite of the particles' net weight
 //                 (zero total force); along walled axes the fluid carries
 //                 rho_f g and builds its hydrostatic pressure   default: none
+//   fluid_weight yes|no  with `gravity`, along walled axes: yes, the fluid
+//                 carries its weight rho_f g and holds it by a hydrostatic
+//                 density gradient (3 g L of rho_f, which limits dt_LBM);
+//                 no, the fluid is weightless and each particle gets the
+//                 buoyancy -rho_f V g instead (exact for the hydrostatic
+//                 part; the pressure field then lacks it) default: yes
 //   frame_velocity vx vy vz  the lattice runs in the frame moving at
 //                 (vx, vy, vz) [m/s] through the deck's (LIGGGHTS') frame,
 //                 along periodic axes only: walls, particles, initial flow
@@ -119,6 +125,7 @@ struct LbMbbOptions {
   int threads = 1;  // the fix runs one rank per core; threads are opt-in
   long mass_correction = 100;  // LBM steps between restorations of the mean fluid density
   std::array<double, 3> gravity{0.0, 0.0, 0.0};  // [m/s^2]
+  bool fluid_weight = true;  // along walled axes the fluid carries rho_f g (no: the particles get buoyancy)
   std::array<std::optional<std::array<double, 3>>, 6> wall_velocity;  // [m/s], per face
   std::array<double, 3> frame_velocity{0.0, 0.0, 0.0};  // [m/s], of the lattice through the deck's frame
   InitialFlow init_flow = InitialFlow::Rest;

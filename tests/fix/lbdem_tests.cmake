@@ -123,6 +123,14 @@ lbdem_deck_test(lbdem_bad_fast_particle ${lbdem_decks}/in.bad_fast_particle fail
   "atom 1 moves 100 cells per LBM step on the lattice \\(Mach 173 > mach_limit 0.5\\)")
 lbdem_deck_test(lbdem_tau_near_half ${lbdem_decks}/in.tau_near_half success PATTERNS
   "WARNING: Fix lb/mbb: tau = 0.5000000006 is within 0.01 of 1/2")
+lbdem_deck_test(lbdem_weightless_fluid ${lbdem_decks}/in.weightless_fluid success PATTERNS
+  "fluid_weight no: the fluid is weightless along walled axes"
+  "weightless check: v / \\(g dt\\) = 0\\.(5|49999999999)")
+lbdem_deck_test(lbdem_bad_gravity_deck ${lbdem_decks}/in.bad_gravity_deck failure PATTERNS
+  "the deck's fix gravity \\(grav\\) applies \\(0, -9.81, 0\\) m/s\\^2 to the particles, but fix lb/mbb has gravity \\(0, -9.8, 0\\)")
+lbdem_deck_test(lbdem_bad_gravity_missing ${lbdem_decks}/in.bad_gravity_deck failure PATTERNS
+  "the deck's fix gravity \\(grav\\) applies \\(0, -9.81, 0\\) m/s\\^2 to the particles, but fix lb/mbb has gravity \\(0, 0, 0\\)"
+  VARS keyword "lubrication yes")
 lbdem_deck_test(lbdem_bad_particles ${lbdem_decks}/in.bad_particles failure PATTERNS
   "a particle of diameter 0.0022 m does not fit between the walls 0.0021 m apart along y")
 
