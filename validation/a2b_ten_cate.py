@@ -26,7 +26,15 @@ held by its resolved hydrostatic pressure, whose density change over the box,
 is then 0.546 (E1) to 0.507 (E4), and TRT (magic 3/16) keeps that stable.
 (With tau near 1, dt = 1.7e-3 s, the hydrostatic density would change by
 350 % and the run blows up within 100 steps.)
-Full mode runs three variants of every oil: the paper's resolution with the
+Full mode also runs the fast configuration: the fluid weightless and the
+sphere given its buoyancy (fix lb/mbb fluid_weight no: exact for the
+hydrostatic part, and the box no longer rings), dt_LBM from tau = 0.8
+unless the experiment's u_max would exceed 0.05 lattice units (E1 1.04 ms,
+E2 1.67 ms, E3 1.10 ms, E4 0.78 ms: 4.9 to 10 times the paper's 1.6e-4 s),
+TRT, the Galilean-invariant exchange and the interpolated surface; judged
+against the same reference and tolerance, with its run time beside the
+others'.
+Full mode runs three more variants of every oil: the paper's resolution with the
 particle-wall lubrication (Eq. 21-22), the same without it, and d = 15
 cells (dx = 1 mm, dt = 8e-5 s: the same lattice gravity and Mach number,
 tau - 1/2 doubled) with it. Each is checked against the experiment's u_max
@@ -50,10 +58,15 @@ DECK = os.path.join(HERE, "decks", "in.ten_cate")
 OILS = [("E1", 970, 0.373, 1.5, 0.038), ("E2", 965, 0.212, 4.1, 0.060),
         ("E3", 962, 0.113, 11.6, 0.091), ("E4", 960, 0.058, 31.9, 0.128)]
 CSV_INTERVAL = 1.6e-3    # [s] sampling of a2b_trajectories.csv
-# (label, run-folder suffix, dx [m], dt_LBM [s], lubrication); the first is the paper's.
-VARIANTS = [("d = 7.5 cells", "", 2e-3, 1.6e-4, "yes"),
-            ("d = 7.5 cells, no lubrication", "_nolub", 2e-3, 1.6e-4, "no"),
-            ("d = 15 cells", "_d15", 1e-3, 8e-5, "yes")]
+# (label, run-folder suffix, dx [m], dt_LBM [s] or None for tau = FAST_TAU,
+# lubrication, more deck variables); the first is the paper's.
+FAST_TAU = 0.8
+FAST_LATTICE_SPEED = 0.05    # the experiment's u_max in lattice units, at most
+FAST = dict(weight="no", coupling="exchange galilean particle_boundary linear")
+VARIANTS = [("d = 7.5 cells", "", 2e-3, 1.6e-4, "yes", {}),
+            ("d = 7.5 cells, no lubrication", "_nolub", 2e-3, 1.6e-4, "no", {}),
+            ("d = 15 cells", "_d15", 1e-3, 8e-5, "yes", {}),
+            ("d = 7.5 cells, weightless fluid, long dt_LBM", "_fast", 2e-3, None, "yes", FAST)]
 TOL = 0.10
 SMOOTH = 0.05
 RADIUS = 7.5e-3
@@ -74,15 +87,17 @@ def speed_at_gap(gap, w, t, at):
 
 def run_variant(a, res, out, variant, oil):
     """Runs (or reuses) one oil in one variant; returns its row and trajectory, or None."""
-    label, suffix, dx, dt, lub = variant
+    label, suffix, dx, dt, lub, extra = variant
     name, rho, mu, re_exp, u_exp = oil
+    if dt is None:  # tau = FAST_TAU, dt = (tau - 1/2) dx^2 / (3 nu), unless that is too fast on the lattice
+        dt = min((FAST_TAU - 0.5) * dx ** 2 / (3 * mu / rho), FAST_LATTICE_SPEED * dx / u_exp)
     tau = 0.5 + 3 * (mu / rho) * dt / dx ** 2
     t_end = 1.3 * 0.12 / u_exp + 0.3           # past the arrival at the bottom
     wd = os.path.join(out, "runs", name + suffix)
     tag = "%s, %s" % (name, label)
     try:
         _, wall = common.run_lbdem(a.lbdem, DECK, wd, dict(rho_f=rho, mu=mu, dt=dt, dx=dx, lub=lub,
-                                   t_end=t_end, out="trajectory.txt"), "a2b done", a.reuse)
+                                   t_end=t_end, out="trajectory.txt", **extra), "a2b done", a.reuse)
         data = np.loadtxt(os.path.join(wd, "trajectory.txt"), comments="#", ndmin=2)
         if data.shape[0] < 10 or not np.all(np.isfinite(data)):
             raise RuntimeError("trajectory incomplete or not finite")
@@ -166,6 +181,11 @@ def main():
     out = os.path.join(a.out, "a2b_ten_cate")
     res = common.Result("a2b_ten_cate", "A2b sphere settling onto a wall (ten Cate et al. 2002, Fig. 13)", out)
     variants, oils = (VARIANTS, OILS) if a.mode == "full" else (VARIANTS[:1], OILS[:1])
+    # A2B_VARIANTS=_fast,_d15 (run-folder suffixes; "paper" for the first) re-runs some of them only.
+    chosen = os.environ.get("A2B_VARIANTS")
+    if chosen:
+        keep = [x if x != "paper" else "" for x in chosen.split(",")]
+        variants = [v for v in variants if v[1] in keep]
     rows, traj = [], {}
     for variant in variants:
         for oil in oils:
