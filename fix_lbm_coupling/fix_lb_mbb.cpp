@@ -430,6 +430,7 @@ void FixLbMbb::end_of_step()
   cycle_done_ = 0;
   advance_fluid_one_step();
   if (options_.adaptive) choose_next_cycle();
+  if (cycle_steps_ == 1) start_single_step_with_new_load();
   if (options_.thermo > 0 && lattice_->time() % options_.thermo == 0) print_progress();
 }
 
@@ -445,6 +446,7 @@ void FixLbMbb::advance_fluid_one_step()
   // A run continuing the last one starts from a fluid checked at its end.
   if (lattice_->time() == run_first_lbm_step_ + 1 && !fluid_checked_at_start_) check_fluid_now();
   forces_meter_.start();
+  remember_held_load();
   collect_link_forces();
   hand_forces_to_dem();
   correct_fluid_mass();

@@ -138,6 +138,9 @@ class FixLbMbb : public Fix {
   void step_lattice();              // 3-4: collide, stream, bounce back (lbm::Lattice)
   void collect_link_forces();       // 4: momentum exchange on the links (Ladd 1994)
   void hand_forces_to_dem();        // 5: force and torque held over the sub-cycle
+  void remember_held_load();
+  void start_single_step_with_new_load();
+  std::vector<std::array<double, 6>> held_before_;  // per owned atom, the load held until this LBM step
   double held_force_total(int axis) const;
   // Every DEM step: Eq. 21-22 at the walls and, with lub_pairs, between
   // particles, implicit (fix_lb_mbb_lubrication.cpp).

@@ -355,6 +355,34 @@ void FixLbMbb::hand_forces_to_dem()
   }
 }
 
+// Velocity Verlet's first half-kick of a DEM step uses the force of the
+// step before: in a cycle of lambda steps, the old held load acts for half
+// of one small step; in a cycle of one step of dt_LBM, for half of the
+// whole LBM step, a lag that slowed a disk released in a channel by 0.9 %
+// after 2000 LBM steps (test lbdem_adaptive_vs_fixed). So before a
+// single-step cycle the force of the step before gets the new load in place
+// of the old: the whole step then runs on the new load, as the sub-cycle
+// does but for one half small step.
+void FixLbMbb::remember_held_load()
+{
+  held_before_.resize(std::size_t(atom->nlocal));
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int c = 0; c < 6; ++c) held_before_[std::size_t(i)][std::size_t(c)] = hydro_[i][c];
+}
+
+void FixLbMbb::start_single_step_with_new_load()
+{
+  double **f = atom->f, **torque = atom->torque;
+  for (int i = 0; i < atom->nlocal && std::size_t(i) < held_before_.size(); ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const std::array<double, 6> &old = held_before_[std::size_t(i)];
+    for (int a = 0; a < 3; ++a) {
+      f[i][a] += hydro_[i][a] - old[std::size_t(a)];
+      torque[i][a] += hydro_[i][3 + a] - old[std::size_t(3 + a)];
+    }
+  }
+}
+
 bool FixLbMbb::channel_positions(double &mean_abs_yr, double &p_f) const
 {
   if (walls_.size() != 2 || walls_[0].axis != walls_[1].axis) return false;

@@ -239,10 +239,11 @@ lbdem_deck_test(lbdem_subcycle_coarse_warning ${lbdem_decks}/in.subcycle_auto su
   VARS lambda_mode 150)
 
 # Adaptive sub-cycle: a single disk far from walls runs its LBM steps as one
-# DEM step each; the migration deck must still complete.
-lbdem_deck_test(lbdem_adaptive_subcycle ${PROJECT_SOURCE_DIR}/examples/single_particle_migration/in.migration
-  success PATTERNS "adaptive sub-cycle: [1-9][0-9]* LBM steps ran one DEM step" "final y/D = 0\\.[0-9]"
-  VARS d 12 y0 40 lambda 150 adaptive yes chunk 500 lbm_steps 2000 every 500)
+# DEM step each, and ends where the fixed sub-cycle puts it
+# (decks/in.adaptive_vs_fixed runs the migration example both ways).
+lbdem_deck_test(lbdem_adaptive_subcycle ${lbdem_decks}/in.adaptive_vs_fixed
+  success PATTERNS "adaptive sub-cycle: [1-9][0-9]* LBM steps ran one DEM step" "adaptive check: PASS"
+  VARS example ${PROJECT_SOURCE_DIR}/examples/single_particle_migration/in.migration)
 
 # LIGGGHTS integrates a 2D disk with I = m r^2 / 2: sliding spin-up rate 2 mu g / r within 2 %.
 lbdem_deck_test(lbdem_disk_inertia_2d ${lbdem_decks}/in.disk_inertia_2d success PATTERNS "disk inertia check: PASS")
