@@ -79,7 +79,7 @@ FixLbMbb::FixLbMbb(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   setup_restart();
 
   vector_flag = 1;
-  size_vector = 12;
+  size_vector = 15;
   global_freq = 1;
   extvector = 0;
 
@@ -556,6 +556,9 @@ double FixLbMbb::compute_vector(int n)
     case 9: return held_force_total(n - 7);
     case 10:  // total fluid mass [kg]: one lattice unit is rho_f dx^3
       return units_->mass_unit() * global_fluid_mass_and_cells()[0];
+    case 12:
+    case 13:
+    case 14: return held_force_total(6 + n - 12);  // the newest LBM step's load [N]
     case 11: {  // mean fluid density [kg/m^3]
       const std::array<double, 2> m = global_fluid_mass_and_cells();
       return m[1] > 0.0 ? units_->rho_f() * m[0] / m[1] : 0.0;

@@ -88,7 +88,9 @@ class FixLbMbb : public Fix {
   // the geometry is not a planar channel), 5-7: total fluid momentum [kg m/s],
   // 8-10: total held hydrodynamic force on the particles [N] (the momentum
   // the coming sub-cycle hands over is dt_LBM times it), 11: total fluid
-  // mass [kg], 12: mean fluid density [kg/m^3].
+  // mass [kg], 12: mean fluid density [kg/m^3], 13-15: total force of the
+  // newest LBM step [N] (with force_average, half of it is still to come
+  // beyond the held load: the momentum in transit is dt_LBM (held + newest/2).
   double compute_vector(int) override;
 
  private:

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "input_error.h"
 
@@ -12,19 +13,44 @@ namespace {
 
 const char axis_name[3] = {'x', 'y', 'z'};
 
-int whole_cells(double length, double dx, int axis) {
+bool is_whole(double ratio) {
+  const double n = std::round(ratio);
+  return n >= 1.0 && std::abs(ratio - n) <= whole_cells_tolerance * ratio && n < 2.0e9;
+}
+
+// The dx nearest to `dx`, within 10 %, at which every length is a whole
+// number of cells; 0 if there is none (lengths whose ratio needs more cells).
+double fitting_dx(const std::vector<double>& lengths, double dx) {
+  double best = 0.0;
+  const double n0 = lengths[0] / dx;
+  for (double n = std::max(1.0, std::floor(0.9 * n0)); n <= std::ceil(1.1 * n0); n += 1.0) {
+    const double candidate = lengths[0] / n;
+    bool all = true;
+    for (double length : lengths) all = all && is_whole(length / candidate);
+    if (all && (best == 0.0 || std::abs(candidate - dx) < std::abs(best - dx))) best = candidate;
+  }
+  return best;
+}
+
+int whole_cells(const std::vector<double>& lengths, double dx, int axis) {
+  const double length = lengths[std::size_t(axis)];
   const double ratio = length / dx;
   const double n = std::round(ratio);
-  if (n >= 1.0 && std::abs(ratio - n) <= whole_cells_tolerance * ratio && n < 2.0e9)
-    return int(n);
+  if (is_whole(ratio)) return int(n);
   std::ostringstream m;
   m.precision(10);
   m << "box length in " << axis_name[axis] << " is " << length << " m, which is " << ratio
     << " cells of dx = " << dx << " m; it must be a whole number of cells (relative tolerance "
     << whole_cells_tolerance << ")";
-  if (n >= 1.0 && n < 2.0e9)
-    m << ": use dx = " << length / n << " m (" << n << " cells) or a box length of " << n * dx
-      << " m";
+  if (n >= 1.0 && n < 2.0e9) m << ": a box length of " << n * dx << " m along " << axis_name[axis];
+  const double fit = fitting_dx(lengths, dx);
+  if (fit > 0.0) {
+    m << ", or dx = " << fit << " m, which fits every axis (";
+    for (std::size_t a = 0; a < lengths.size(); ++a) m << (a ? " x " : "") << std::round(lengths[a] / fit);
+    m << " cells)";
+  } else {
+    m << "; no dx within 10 % of it fits every axis: make the box lengths whole multiples of one dx";
+  }
   throw InputError(m.str());
 }
 
@@ -92,7 +118,9 @@ LatticeGeometry lattice_geometry_for_box(const BoxDescription& box, lbm::Stencil
   }
   // Cell counts after the faces: LIGGGHTS pads a shrink-wrapped box, which
   // would otherwise be reported as a fractional cell count.
-  for (int a = 0; a < lattice_axes; ++a) g.cells[a] = whole_cells(box.hi[a] - box.lo[a], dx, a);
+  std::vector<double> lengths;
+  for (int a = 0; a < lattice_axes; ++a) lengths.push_back(box.hi[a] - box.lo[a]);
+  for (int a = 0; a < lattice_axes; ++a) g.cells[a] = whole_cells(lengths, dx, a);
   return g;
 }
 

@@ -145,7 +145,13 @@ int main() {
   }
   expect_error("box of 4.1 cells",
                [] { lbdem::lattice_geometry_for_box(box_2d(4.1e-4, 2e-3), lbm::Stencil::D2Q9, 1e-4); },
-               {"box length in x is 0.00041 m", "4.1 cells", "dx = 0.0001 m", "whole number"});
+               {"box length in x is 0.00041 m", "4.1 cells", "dx = 0.0001 m", "whole number",
+                "no dx within 10 % of it fits every axis"});
+  // 4.1 x 20.5 cells of 1e-4 m: 4 x 20 cells of 1.025e-4 m fit both axes
+  // (the old suggestion, 4 cells of 1.025e-4 along x, named x only).
+  expect_error("box of 4.1 x 20.5 cells",
+               [] { lbdem::lattice_geometry_for_box(box_2d(4.1e-4, 2.05e-3), lbm::Stencil::D2Q9, 1e-4); },
+               {"box length in x is 0.00041 m", "dx = 0.0001025 m, which fits every axis (4 x 20 cells)"});
   expect_error("D3Q19 in a 2D box",
                [] { lbdem::lattice_geometry_for_box(box_2d(4e-4, 2e-3), lbm::Stencil::D3Q19, 1e-4); },
                {"D3Q19 needs 'dimension 3'", "dimension 2"});

@@ -222,12 +222,15 @@ lbdem_deck_test(lbdem_momentum_conservation ${lbdem_decks}/in.momentum_conservat
 # and gains -c_i f_in on each link, what the exchange hands the particle.
 lbdem_deck_test(lbdem_momentum_conservation_linear ${lbdem_decks}/in.momentum_conservation
   success PATTERNS "momentum check: PASS" VARS boundary linear)
-# The Galilean-invariant exchange and force averaging are not exactly
-# conservative: their drift is printed (the runs must complete), not bounded.
+# Force averaging (the default) is exactly conservative once the half of the
+# newest load that it holds back is counted in transit (f_lb[13-15]).
+lbdem_deck_test(lbdem_momentum_conservation_force_average ${lbdem_decks}/in.momentum_conservation
+  success PATTERNS "momentum check: PASS" VARS average yes)
+# The Galilean-invariant exchange conserves momentum on average only. A
+# regression bound, not a validation: 0.02, over the 7.8e-3 measured
+# (2026-12-21); an exchange that lost its relative frame drifts by far more.
 lbdem_deck_test(lbdem_momentum_drift_galilean ${lbdem_decks}/in.momentum_conservation
-  success PATTERNS "relative drift" VARS exchange galilean)
-lbdem_deck_test(lbdem_momentum_drift_force_average ${lbdem_decks}/in.momentum_conservation
-  success PATTERNS "relative drift" VARS average yes)
+  success PATTERNS "momentum check: PASS" VARS exchange galilean bound 0.02)
 
 # subcycle auto from the Hertz contact time; the coarse Table I sub-cycle is reported.
 lbdem_deck_test(lbdem_subcycle_auto ${lbdem_decks}/in.subcycle_auto success PATTERNS
