@@ -74,7 +74,7 @@ add_library(fix_lbm_coupling STATIC
   fix_lb_mbb.cpp
   fix_lb_mbb_particles.cpp
   fix_lb_mbb_lubrication.cpp
-  fix_lb_mbb_atom_watch.cpp
+  fix_lb_mbb_checks.cpp
   fix_lb_mbb_atoms.cpp
   fix_lb_mbb_output.cpp
   fix_lb_mbb_restart.cpp

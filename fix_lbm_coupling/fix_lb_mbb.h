@@ -118,7 +118,7 @@ class FixLbMbb : public Fix {
   bool cycle_continues_ = false;  // a later run (or a restart) goes on with the cycle above
   long cycles_single_ = 0, cycles_subcycled_ = 0;
   void check_ghost_cutoff() const;
-  // Atoms of the group must not vanish (fix_lb_mbb_atom_watch.cpp).
+  // Atoms of the group must not vanish (fix_lb_mbb_checks.cpp).
   long global_group_count() const;
   void remember_group_atoms();
   void check_no_atoms_lost();

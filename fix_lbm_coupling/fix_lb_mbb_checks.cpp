@@ -1,10 +1,13 @@
-// fix lb/mbb: particles must not vanish silently. LIGGGHTS drops an atom
-// that leaves a non-periodic box (one started overlapping a wall or another
-// particle is shot out by the contact force; so is one in a blow-up) and
-// runs on with the rest. The fix counts its group every LBM step (one
-// integer sum) and stops, naming the lost atoms and where they were last
-// seen; and it refuses particles that overlap a lattice wall or each other
-// when the first run starts. And the fluid's gravity must be the deck's.
+// fix lb/mbb: checks of the deck and of every LBM step that stop a run
+// which would otherwise end silently wrong.
+//
+// Particles must not vanish: LIGGGHTS drops an atom that leaves a
+// non-periodic box (one started overlapping a wall or another particle is
+// shot out by the contact force; so is one in a blow-up) and runs on with
+// the rest. The fix counts its group every LBM step (one integer sum) and
+// stops, naming the lost atoms and where they were last seen; and it
+// refuses particles that overlap a lattice wall or each other when the
+// first run starts. The fluid's gravity must be the deck's fix gravity.
 #include <algorithm>
 #include <cmath>
 #include <string>
