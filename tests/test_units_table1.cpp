@@ -47,11 +47,6 @@ void check_close(const std::string& what, double got, double expected, double re
               what.c_str(), got, expected, err, rel_tol);
 }
 
-void check_true(const std::string& what, bool ok) {
-  if (!ok) ++failures;
-  std::printf("%-4s %s\n", ok ? "ok" : "FAIL", what.c_str());
-}
-
 constexpr double exact = 1e-12;
 
 // Table I, "Actual" column.
@@ -65,12 +60,12 @@ constexpr double G_low = 0.75, G_high = 18.8;
 int main() {
   using lbdem::UnitConverter;
 
-  std::printf("-- lattice spacing: every length pair of Table I gives the same dx\n");
+  // Table I's own consistency (numbers against numbers, not code: printed,
+  // not counted): every length pair gives dx = 4e-5 m; the converter's
+  // length conversions are checked below.
   const double dx = Lx / 500.0;
-  check_close("dx = L_x / 500 [m]", dx, 4.0e-5, exact);
-  check_close("dx = D / 100 [m]", D / 100.0, dx, exact);
-  check_close("dx = d / 6 [m]", d_small / 6.0, dx, exact);
-  check_close("dx = d / 12 [m]", d_large / 12.0, dx, exact);
+  std::printf("-- Table I: dx = L_x / 500 = %.6g, D / 100 = %.6g, d / 6 = %.6g, d / 12 = %.6g m\n", dx, D / 100.0,
+              d_small / 6.0, d_large / 12.0);
 
   const UnitConverter u = UnitConverter::from_tau(dx, rho_f, nu, tau);
   std::printf("-- viscosity and time step (Liu & Wu Eq. 5)\n");
@@ -80,12 +75,12 @@ int main() {
   check_close("tau from dt_LBM 3.2e-4 s", UnitConverter::from_dt(dx, rho_f, nu, dt_table).tau(), tau, exact);
   check_close("dt_LBM -> 1 lattice time step", u.time_to_lattice(dt_table), 1.0, exact);
   check_close("t = 1e6 LBM steps [s]", u.time_to_si(1.0e6), 320.0, exact);
-  check_close("dt_DEM = dt_LBM / lambda [s]", u.dt() / lambda, 2.1333333333333e-6, 1e-12);
+  check_close("dt_DEM = dt_LBM / lambda [s]", u.dt() / lambda, 3.2e-4 / 150.0, exact);
   // The spacing 8e-6 m matches no entry: it would need 2500 cells along L_x.
   check_close("(dx = 8e-6 m would give dt = 1.28e-5 s, not Table I's)", lbdem::dt_from_tau(8e-6, nu, tau),
               1.28e-5, exact);
-  check_true("(dx = 8e-6 m is not Table I's spacing: L_x / 8e-6 = 2500 != 500)",
-             std::abs(Lx / 8e-6 - 500.0) > 1.0);
+  check_close("(dx = 8e-6 m puts L_x on 2500 cells, not Table I's 500)",
+              UnitConverter::from_tau(8e-6, rho_f, nu, tau).length_to_lattice(Lx), 2500.0, exact);
 
   std::printf("-- lengths and densities\n");
   check_close("L_x -> 500", u.length_to_lattice(Lx), 500.0, exact);
