@@ -553,12 +553,12 @@ double FixLbMbb::compute_vector(int n)
     }
     case 7:
     case 8:
-    case 9: return held_force_total(n - 7);
+    case 9: return load_total(n - 7);
     case 10:  // total fluid mass [kg]: one lattice unit is rho_f dx^3
       return units_->mass_unit() * global_fluid_mass_and_cells()[0];
     case 12:
     case 13:
-    case 14: return held_force_total(6 + n - 12);  // the newest LBM step's load [N]
+    case 14: return load_total(6 + n - 12);  // the newest LBM step's load [N]
     case 11: {  // mean fluid density [kg/m^3]
       const std::array<double, 2> m = global_fluid_mass_and_cells();
       return m[1] > 0.0 ? units_->rho_f() * m[0] / m[1] : 0.0;

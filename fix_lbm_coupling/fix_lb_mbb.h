@@ -143,7 +143,7 @@ class FixLbMbb : public Fix {
   void remember_held_load();
   void start_single_step_with_new_load();
   std::vector<std::array<double, 6>> held_before_;  // per owned atom, the load held until this LBM step
-  double held_force_total(int axis) const;
+  double load_total(int column) const;  // summed over the group, one column of hydro_
   // Every DEM step: Eq. 21-22 at the walls and, with lub_pairs, between
   // particles, implicit (fix_lb_mbb_lubrication.cpp).
   void add_lubrication();

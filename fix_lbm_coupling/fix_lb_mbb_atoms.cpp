@@ -81,7 +81,8 @@ void FixLbMbb::unpack_comm(int n, int first, double *buf)
     }
     return;
   }
-  const int columns = comm_mode_ == CommMode::Acceleration ? 3 : 6, offset = comm_mode_ == CommMode::Acceleration ? 6 : 0;
+  const bool acceleration = comm_mode_ == CommMode::Acceleration;  // into columns 6-8
+  const int columns = acceleration ? 3 : 6, offset = acceleration ? 6 : 0;
   for (int i = first; i < first + n; ++i)
     for (int c = 0; c < columns; ++c) ghost_motion_[i][offset + c] = buf[m++];
 }

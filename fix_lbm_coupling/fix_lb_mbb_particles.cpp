@@ -283,16 +283,15 @@ void FixLbMbb::map_particles_to_lattice()
 // above the fluid's mach_limit the run stops, naming the particle.
 void FixLbMbb::check_particle_speeds() const
 {
-  const double limit = options_.mach_limit * std::sqrt(1.0 / 3.0);  // lattice speed
   for (std::size_t k = 0; k < particles_.size(); ++k) {
     const lbm::Particle &p = particles_[k];
     const double u = std::sqrt(p.v[0] * p.v[0] + p.v[1] * p.v[1] + p.v[2] * p.v[2]);
-    if (!(u <= limit)) {
+    if (!(lbdem::lattice_mach(u) <= options_.mach_limit)) {
       const int i = particle_atom_[k];
       fail_here(format("atom %ld moves %.4g cells per LBM step on the lattice (Mach %.3g > mach_limit %g) at "
                        "(%g, %g, %g) m before LBM step %ld: the moving boundary cannot follow; a shorter dt_LBM "
                        "(smaller tau or dt) or a slower particle",
-                       long(atom->tag[i]), u, u / std::sqrt(1.0 / 3.0), options_.mach_limit, atom->x[i][0],
+                       long(atom->tag[i]), u, lbdem::lattice_mach(u), options_.mach_limit, atom->x[i][0],
                        atom->x[i][1], atom->x[i][2], lattice_->time() + 1));
     }
   }
@@ -403,11 +402,13 @@ bool FixLbMbb::channel_positions(double &mean_abs_yr, double &p_f) const
   return true;
 }
 
-double FixLbMbb::held_force_total(int axis) const
+// The group's sum of one column of the per-atom loads (0-2: held force,
+// 6-8: the newest LBM step's force) [N].
+double FixLbMbb::load_total(int column) const
 {
   double sum = 0.0;
   for (int i = 0; i < atom->nlocal; ++i)
-    if (atom->mask[i] & groupbit) sum += hydro_[i][axis];
+    if (atom->mask[i] & groupbit) sum += hydro_[i][column];
   MPI_Allreduce(MPI_IN_PLACE, &sum, 1, MPI_DOUBLE, MPI_SUM, world);
   return sum;
 }
