@@ -1,14 +1,18 @@
-# fix lb/mbb and the lbdem executable: the only code that includes LIGGGHTS
-# headers (DESIGN.md, "Layout").
+# fix lb/mbb and its executables: the only code that includes a particle
+# engine's headers. The fix is one set of sources built once per engine
+# (engine/engine.h says why and what differs):
 #
 #   lbdem_coupling_core  pure C++ pieces of the coupling (units, options,
-#                        lattice geometry, channel estimate); no LIGGGHTS, no MPI
-#   fix_lbm_coupling     fix lb/mbb and the style registration; links LIGGGHTS
+#                        lattice geometry, lubrication, sub-cycle policy, ...);
+#                        no engine, no MPI
+#   fix_lb_mbb_liggghts  fix lb/mbb against LIGGGHTS 3.8 + engine/liggghts/
+#   fix_lb_mbb_lammps    fix lb/mbb against LAMMPS 2022 + engine/lammps/
 #   lbdem                liggghts plus fix lb/mbb
+#   lbdem_lammps         lmp plus fix lb/mbb (LBDEM_WITH_LAMMPS)
 #
-# LIGGGHTS is the installed library (Debian's libliggghts-dev 3.8.0), not a
-# rebuilt one. Point LIGGGHTS_ROOT (or LIGGGHTS_INCLUDE_DIR and
-# LIGGGHTS_LIBRARY) at another installation if needed.
+# The engines are the installed libraries (Debian's libliggghts-dev 3.8.0 and
+# liblammps-dev 20220106), not rebuilt ones. Point LIGGGHTS_ROOT (or
+# LIGGGHTS_INCLUDE_DIR and LIGGGHTS_LIBRARY) or LAMMPS_DIR at others if needed.
 
 # Open MPI's and MPICH's C++ bindings are deprecated and warn under -Wextra;
 # LIGGGHTS uses the C API only.
@@ -59,6 +63,7 @@ add_library(lbdem_coupling_core STATIC
   pair_lubrication.cpp
   initial_flow.cpp
   lattice_frame.cpp
+  lubrication_pair_list.cpp
 )
 target_include_directories(lbdem_coupling_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lbdem_coupling_core PUBLIC lbm_solver)
@@ -70,7 +75,8 @@ target_include_directories(lbdem_packing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/pack
 add_executable(lbdem_pack packing/pack_disks_main.cpp)
 target_link_libraries(lbdem_pack PRIVATE lbdem_packing)
 
-add_library(fix_lbm_coupling STATIC
+# The fix's sources, the same for both engines.
+set(lb_mbb_fix_sources
   fix_lb_mbb.cpp
   fix_lb_mbb_particles.cpp
   fix_lb_mbb_lubrication.cpp
@@ -78,14 +84,49 @@ add_library(fix_lbm_coupling STATIC
   fix_lb_mbb_atoms.cpp
   fix_lb_mbb_output.cpp
   fix_lb_mbb_restart.cpp
-  lbdem_styles.cpp
-  liggghts_private_access.cpp
 )
-target_link_libraries(fix_lbm_coupling PUBLIC lbdem_coupling_core lbm_solver lbm_io LIGGGHTS::liggghts)
-set_target_properties(fix_lbm_coupling PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(lbdem lbdem_main.cpp)
-target_link_libraries(lbdem PRIVATE fix_lbm_coupling)
+# lbdem_engine_build(<engine> <engine target> <executable> <engine sources>...):
+# the fix against one engine's headers, and the executable that is the engine
+# plus the fix.
+function(lbdem_engine_build engine engine_target executable)
+  set(fix_target fix_lb_mbb_${engine})
+  add_library(${fix_target} STATIC ${lb_mbb_fix_sources} ${ARGN})
+  target_include_directories(${fix_target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${fix_target} PUBLIC lbdem_coupling_core lbm_solver lbm_io ${engine_target})
+  set_target_properties(${fix_target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_executable(${executable} engine/main.cpp)
+  target_link_libraries(${executable} PRIVATE ${fix_target})
+  # The variables that let one deck serve both engines (examples/engines/).
+  target_compile_definitions(${executable} PRIVATE LBDEM_ENGINE_KEY="${engine}"
+    LBDEM_ENGINE_DECKS="${PROJECT_SOURCE_DIR}/examples/engines/${engine}")
+endfunction()
+
+lbdem_engine_build(liggghts LIGGGHTS::liggghts lbdem
+  engine/liggghts/liggghts_engine.cpp
+  engine/liggghts/styles.cpp
+  engine/liggghts/private_access.cpp)
+
+# LAMMPS: Debian's package has the GRANULAR package (pair granular, fix
+# wall/gran) but installs no {fmt} headers: engine/lammps/shim provides
+# the declarations its headers name.
+option(LBDEM_WITH_LAMMPS "Build fix lb/mbb for LAMMPS too (lbdem_lammps)" ON)
+if(LBDEM_WITH_LAMMPS)
+  find_package(LAMMPS CONFIG QUIET)
+  if(NOT LAMMPS_FOUND)
+    message(FATAL_ERROR
+      "LAMMPS not found (LAMMPSConfig.cmake). Install liblammps-dev (scripts/install_dependencies.sh "
+      "does), set LAMMPS_DIR, or configure with -DLBDEM_WITH_LAMMPS=OFF.")
+  endif()
+  message(STATUS "LAMMPS: ${LAMMPS_VERSION} (${LAMMPS_DIR})")
+  add_library(lbdem_lammps_engine INTERFACE)
+  target_include_directories(lbdem_lammps_engine SYSTEM INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/engine/lammps/shim)
+  target_compile_definitions(lbdem_lammps_engine INTERFACE LBDEM_ENGINE_LAMMPS)
+  target_link_libraries(lbdem_lammps_engine INTERFACE LAMMPS::lammps)
+  lbdem_engine_build(lammps lbdem_lammps_engine lbdem_lammps
+    engine/lammps/lammps_engine.cpp
+    engine/lammps/styles.cpp)
+endif()
 
 # Tests of this folder (units, options, decks run through lbdem).
 include(${PROJECT_SOURCE_DIR}/tests/fix/lbdem_tests.cmake)

@@ -9,13 +9,15 @@
 #include <stdexcept>
 #include <vector>
 
+#include <sys/stat.h>
+
 #include "comm.h"
 #include "domain.h"
-#include "error.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
 #include "atom.h"
+#include "engine/engine.h"
 #include "input_error.h"
 #include "text_format.h"
 #include "lbm/field_writer.h"
@@ -370,7 +372,6 @@ void FixLbMbb::init()
   check_particles();
   check_force_order();
   check_gravity_matches_deck();
-  if (options_.lub_pairs) request_pair_list();
 }
 
 void FixLbMbb::check_box_unchanged() const
@@ -640,17 +641,28 @@ void FixLbMbb::message(const std::string &text) const
 
 void FixLbMbb::warning(const std::string &text) const
 {
-  if (comm->me == 0) error->warning(FLERR, ("Fix lb/mbb: " + text).c_str());
+  if (comm->me == 0) lbdem::engine::warn(lmp, "Fix lb/mbb: " + text);
+}
+
+// The engines print errors on the screen (stdout) and in the log; a run
+// whose stdout goes to a file would show nothing on the terminal, so the
+// message goes to stderr too unless stderr is the screen already.
+void FixLbMbb::also_on_stderr(const std::string &text) const
+{
+  struct stat out {}, err {};
+  const bool same = screen && fstat(fileno(screen), &out) == 0 && fstat(fileno(stderr), &err) == 0 &&
+                    out.st_dev == err.st_dev && out.st_ino == err.st_ino;
+  if (!same) std::fprintf(stderr, "ERROR: %s\n", text.c_str());
 }
 
 void FixLbMbb::fail(const std::string &text) const
 {
-  // LIGGGHTS may print the message again on its way out, after this frame:
-  // keep the text alive for the rest of the process.
+  // The engine may print the message again on its way out, after this
+  // frame: keep the text alive for the rest of the process.
   static std::string message_text;
   message_text = "Fix lb/mbb: " + text;
-  error->all(FLERR, message_text.c_str());
-  throw std::logic_error("unreachable: error->all() returned");  // error->all() does not return
+  if (comm->me == 0) also_on_stderr(message_text);
+  lbdem::engine::stop_all_ranks(lmp, message_text);
 }
 
 void FixLbMbb::fail_here(const std::string &text) const
@@ -658,6 +670,6 @@ void FixLbMbb::fail_here(const std::string &text) const
   if (comm->nprocs == 1) fail(text);
   static std::string message_text;
   message_text = "Fix lb/mbb: " + text;
-  error->one(FLERR, message_text.c_str());  // prints and aborts every rank
-  throw std::logic_error("unreachable: error->one() returned");
+  also_on_stderr(message_text);
+  lbdem::engine::stop_from_one_rank(lmp, message_text);  // prints and aborts every rank
 }

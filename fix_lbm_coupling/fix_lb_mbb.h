@@ -41,6 +41,7 @@ FixStyle(lb/mbb,FixLbMbb)
 #include "lattice_frame.h"
 #include "lattice_geometry.h"
 #include "lb_mbb_options.h"
+#include "lubrication_pair_list.h"
 #include "unit_converter.h"
 
 namespace lbm {
@@ -61,7 +62,6 @@ class FixLbMbb : public Fix {
   void end_of_step() override;
   void post_run() override;
   void post_force(int) override;
-  void init_list(int, class NeighList *) override;
 
   // Per-atom storage of the held loads (see fix_lb_mbb_atoms.cpp).
   void grow_arrays(int) override;
@@ -79,8 +79,15 @@ class FixLbMbb : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
   // Forward: velocities of ghost atoms; reverse: their loads to the owners.
+  // The engines name the forward callbacks differently and count what the
+  // packers return differently (engine/*/: per atom or in all).
+#ifdef LBDEM_ENGINE_LAMMPS
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+#else
   int pack_comm(int, int *, double *, int, int *) override;
   void unpack_comm(int, int, double *) override;
+#endif
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   // 1: LBM steps done, 2: fluid time [s], 3: largest lattice speed,
@@ -148,8 +155,10 @@ class FixLbMbb : public Fix {
   // particles, implicit (fix_lb_mbb_lubrication.cpp).
   void add_lubrication();
   void check_force_order() const;
-  void request_pair_list();
-  class NeighList *pair_list_ = nullptr;
+  void setup_pair_list();
+  void update_pair_list();
+  std::unique_ptr<lbdem::LubricationPairList> pair_list_;  // lub_pairs only
+  std::vector<lbdem::PairPoint> pair_points_;
   struct LubricationState {  // per owned and ghost atom
     double w[3] = {0.0, 0.0, 0.0};  // end-of-kick velocity without lubrication [m/s]
     double rate = 0.0;              // damping rate dt S / m
@@ -167,6 +176,11 @@ class FixLbMbb : public Fix {
   enum class CommMode { Motion, Acceleration, Lubrication };
   std::array<double, 3> contact_free_acceleration(int i) const;  // owned atom i [m/s^2]
   CommMode comm_mode_ = CommMode::Motion;
+  // The packers behind the engines' callbacks; each returns the values per atom.
+  int pack_ghost_state(int n, const int *list, double *buf);
+  void unpack_ghost_state(int n, int first, const double *buf);
+  int pack_ghost_loads(int n, int first, double *buf);
+  void unpack_ghost_loads(int n, const int *list, const double *buf);
   void balance_gravity();           // fluid force opposing the particles' net weight
   void correct_fluid_mass();        // mass_correction: mean fluid density back to rho_0
   double fluid_volume_of(int i) const;  // volume of fluid atom i displaces [m^3]
@@ -178,6 +192,7 @@ class FixLbMbb : public Fix {
   void message(const std::string &text) const;
   void warning(const std::string &text) const;
   [[noreturn]] void fail(const std::string &text) const;
+  void also_on_stderr(const std::string &text) const;
   // For errors only this rank sees (a blow-up in its block): stops all ranks.
   [[noreturn]] void fail_here(const std::string &text) const;
   [[noreturn]] void fail_unstable(const lbm::StabilityError &e) const;

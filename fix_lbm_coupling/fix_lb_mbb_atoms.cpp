@@ -2,6 +2,8 @@
 // communication of ghost atoms (LAMMPS' per-atom fix idioms: the arrays
 // follow atoms through sorting and migration, forward communication fills
 // ghost velocities, reverse communication sums ghost loads onto owners).
+// The packers return the values per atom; the engines' callbacks that call
+// them are in engine/*/.
 #include <cstring>
 
 #include "atom.h"
@@ -37,7 +39,7 @@ int FixLbMbb::unpack_exchange(int nlocal, double *buf)
 // swap passes ghosts on (to corner neighbours, or across two periodic
 // faces): those send the values an earlier swap just gave them, not
 // LIGGGHTS' own ghost velocities, which may lag.
-int FixLbMbb::pack_comm(int n, int *list, double *buf, int, int *)
+int FixLbMbb::pack_ghost_state(int n, const int *list, double *buf)
 {
   double **v = atom->v, **omega = atom->omega;
   const int nlocal = atom->nlocal;
@@ -67,10 +69,10 @@ int FixLbMbb::pack_comm(int n, int *list, double *buf, int, int *)
     for (int a = 0; a < 3; ++a) buf[m++] = vi[a];
     for (int a = 0; a < 3; ++a) buf[m++] = wi[a];
   }
-  return comm_forward;  // LIGGGHTS 3.8's Comm wants the count per atom, not m
+  return comm_forward;
 }
 
-void FixLbMbb::unpack_comm(int n, int first, double *buf)
+void FixLbMbb::unpack_ghost_state(int n, int first, const double *buf)
 {
   int m = 0;
   if (comm_mode_ == CommMode::Lubrication) {
@@ -88,15 +90,15 @@ void FixLbMbb::unpack_comm(int n, int first, double *buf)
 }
 
 // Reverse: the newest load of each ghost (columns 6-11), added to its owner.
-int FixLbMbb::pack_reverse_comm(int n, int first, double *buf)
+int FixLbMbb::pack_ghost_loads(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; ++i)
     for (int c = 6; c < 12; ++c) buf[m++] = hydro_[i][c];
-  return comm_reverse;  // per atom, as for pack_comm
+  return comm_reverse;
 }
 
-void FixLbMbb::unpack_reverse_comm(int n, int *list, double *buf)
+void FixLbMbb::unpack_ghost_loads(int n, const int *list, const double *buf)
 {
   int m = 0;
   for (int k = 0; k < n; ++k)

@@ -1,7 +1,7 @@
 // fix lb/mbb: checks of the deck and of every LBM step that stop a run
 // which would otherwise end silently wrong.
 //
-// Particles must not vanish: LIGGGHTS drops an atom that leaves a
+// Particles must not vanish: the engine may drop an atom that leaves a
 // non-periodic box (one started overlapping a wall or another particle is
 // shot out by the contact force; so is one in a blow-up) and runs on with
 // the rest. The fix counts its group every LBM step (one integer sum) and
@@ -15,7 +15,7 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "fix_gravity.h"
+#include "engine/engine.h"
 #include "fix_lb_mbb.h"
 #include "modify.h"
 #include "group.h"
@@ -78,10 +78,11 @@ void FixLbMbb::check_no_atoms_lost()
   int has = lost.empty() ? 0 : 1, any = 0;
   MPI_Allreduce(&has, &any, 1, MPI_INT, MPI_MAX, world);
   const std::string text =
-      format("%ld of the %ld atoms of group %s were lost between LBM steps %ld and %ld (LIGGGHTS drops atoms "
+      format("%ld of the %ld atoms of group %s were lost between LBM steps %ld and %ld (%s drops atoms "
              "that leave the box: started overlapping a wall or another particle, too fast for the DEM step, "
              "or a blow-up):%s",
              group_atoms_ - now, group_atoms_, group->names[igroup], lattice_->time() - 1, lattice_->time(),
+             lbdem::engine::name(),
              lost.empty() ? " (seen last on another rank)" : lost.c_str());
   if (has) fail_here(text);  // stops every rank
   if (any) MPI_Barrier(world);  // until the rank that names them has stopped the run
@@ -124,9 +125,9 @@ void FixLbMbb::check_start_overlaps() const
     const double overlap = radius[i] + radius[j] - std::sqrt(d2);
     if (overlap > overlap_tolerance * std::min(radius[i], radius[j]))
       fail_here(format("atoms %ld and %ld overlap by %g m at the start (radii %g and %g m, centres (%g, %g, %g) "
-                       "and (%g, %g, %g) m): LIGGGHTS would shoot them apart; place them apart",
+                       "and (%g, %g, %g) m): %s would shoot them apart; place them apart",
                        long(atom->tag[i]), long(atom->tag[j]), overlap, radius[i], radius[j], x[i][0], x[i][1],
-                       x[i][2], x[j][0], x[j][1], x[j][2]));
+                       x[i][2], x[j][0], x[j][1], x[j][2], lbdem::engine::name()));
     return false;
   });
 }
@@ -137,15 +138,8 @@ void FixLbMbb::check_start_overlaps() const
 // fluid that pushes back wrongly.
 void FixLbMbb::check_gravity_matches_deck() const
 {
-  std::array<double, 3> deck{0.0, 0.0, 0.0};
   std::string ids;
-  for (int i = 0; i < modify->nfix; ++i) {
-    if (std::string(modify->fix[i]->style) != "gravity") continue;
-    double g[3] = {0.0, 0.0, 0.0};
-    static_cast<FixGravity *>(modify->fix[i])->get_gravity(g);
-    for (int a = 0; a < 3; ++a) deck[std::size_t(a)] += g[a];
-    ids += std::string(ids.empty() ? "" : ", ") + modify->fix[i]->id;
-  }
+  const std::array<double, 3> deck = lbdem::engine::deck_gravity(lmp, ids);
   const std::array<double, 3> &mine = options_.gravity;
   double scale = 0.0, diff = 0.0;
   for (std::size_t a = 0; a < 3; ++a) {

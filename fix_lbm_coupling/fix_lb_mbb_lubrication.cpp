@@ -13,8 +13,6 @@
 #include "comm.h"
 #include "fix_lb_mbb.h"
 #include "modify.h"
-#include "neigh_list.h"
-#include "neigh_request.h"
 #include "neighbor.h"
 #include "pair_lubrication.h"
 #include "text_format.h"
@@ -27,6 +25,7 @@ void FixLbMbb::add_lubrication()
 {
   const bool walls = options_.lubrication && !walls_.empty();
   const bool pairs = options_.lub_pairs && pair_list_;
+  if (pairs) update_pair_list();
   if (!walls && !pairs) return;
   double **x = atom->x, **v = atom->v, **f = atom->f;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -48,22 +47,15 @@ void FixLbMbb::add_lubrication()
     for (int a = 0; a < 3; ++a) s.w[a] = v[i][a] + dt * f[i][a] / atom->rmass[i];
   }
   if (pairs) {
-    for (int ii = 0; ii < pair_list_->inum; ++ii) {
-      const int i = pair_list_->ilist[ii];
-      if (!(atom->mask[i] & groupbit)) continue;
-      const int *neighbours = pair_list_->firstneigh[i];
-      for (int jj = 0; jj < pair_list_->numneigh[i]; ++jj) {
-        const int j = neighbours[jj] & NEIGHMASK;
-        if (!(atom->mask[j] & groupbit)) continue;
-        const lbdem::Damper d = lbdem::pair_lubrication_damper(lubrication_, mu_, x[i], atom->radius[i], x[j],
-                                                               atom->radius[j], geometry_.dimension);
-        if (d.k == 0.0) continue;
-        lub_pairs_.push_back({i, j, d});
-        // Newton off: a pair with a ghost is listed on both ranks (or, for
-        // a periodic image, from both atoms), so each owner sums its own.
-        lub_state_[std::size_t(i)].rate += d.k;
-        if (j < nlocal) lub_state_[std::size_t(j)].rate += d.k;
-      }
+    for (const auto &[i, j] : pair_list_->pairs()) {
+      const lbdem::Damper d = lbdem::pair_lubrication_damper(lubrication_, mu_, x[i], atom->radius[i], x[j],
+                                                             atom->radius[j], geometry_.dimension);
+      if (d.k == 0.0) continue;
+      lub_pairs_.push_back({i, j, d});
+      // A pair with a ghost is listed on both ranks (or, for a periodic
+      // image, from both atoms), so each owner sums its own.
+      lub_state_[std::size_t(i)].rate += d.k;
+      if (j < nlocal) lub_state_[std::size_t(j)].rate += d.k;
     }
   }
   for (int i = 0; i < nlocal; ++i)
@@ -112,19 +104,23 @@ void FixLbMbb::check_force_order() const
   }
 }
 
-// A granular half list of the particle pairs within r_i + r_j + skin; the
-// skin must reach the lubrication cut-off.
-void FixLbMbb::request_pair_list()
+// The pair list's skin: the lubrication cut-off itself, so that it is
+// rebuilt after a particle moved a third of a cell (at lub_cutoff 2/3).
+void FixLbMbb::setup_pair_list()
 {
-  if (neighbor->skin < lubrication_.cutoff)
-    fail(format("lub_pairs needs the neighbour skin (%g m) to reach the lubrication cut-off lub_cutoff "
-                "dx = %g m: use 'neighbor %g bin'",
-                neighbor->skin, lubrication_.cutoff, lubrication_.cutoff));
-  const int request = neighbor->request(this);
-  neighbor->requests[request]->pair = 0;
-  neighbor->requests[request]->fix = 1;
-  neighbor->requests[request]->half = 0;
-  neighbor->requests[request]->gran = 1;
+  if (!options_.lub_pairs) return;
+  pair_list_ = std::make_unique<lbdem::LubricationPairList>(lubrication_.cutoff, lubrication_.cutoff);
 }
 
-void FixLbMbb::init_list(int, NeighList *list) { pair_list_ = list; }
+// The group's owned and ghost atoms; the engine renumbers them when it
+// reneighbours (neighbor->ago == 0), which rebuilds the list.
+void FixLbMbb::update_pair_list()
+{
+  pair_points_.clear();
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; ++i)
+    if (atom->mask[i] & groupbit)
+      pair_points_.push_back({{atom->x[i][0], atom->x[i][1], atom->x[i][2]}, atom->radius[i], long(atom->tag[i]), i,
+                              i < nlocal});
+  pair_list_->update(pair_points_, geometry_.dimension, neighbor->ago == 0);
+}

@@ -20,7 +20,7 @@
 #include "fix_lb_mbb.h"
 #include "group.h"
 #include "memory.h"
-#include "fix_property_global.h"
+#include "engine/engine.h"
 #include "force.h"
 #include "adaptive_subcycle.h"
 #include "hertz_contact.h"
@@ -63,6 +63,7 @@ void FixLbMbb::setup_particle_coupling()
   lubrication_.min_gap = options_.lub_min_gap * geometry_.dx;
   lubrication_.length = geometry_.dx;  // a 2D disk is one cell deep
   mu_ = units_->rho_f() * units_->nu();
+  setup_pair_list();
 }
 
 void FixLbMbb::set_arrays(int i)
@@ -122,9 +123,9 @@ void FixLbMbb::check_ghost_cutoff() const
     const double needed = rmax + (split ? 2.0 : 1.5) * geometry_.dx;
     if (comm->cutghost[a] < needed)
       fail(format("the ghost-atom cut-off along %c is %g m, but images of particles are needed within "
-                  "radius + %s dx = %g m of the %s: raise it with 'communicate single vel yes cutoff %g'",
+                  "radius + %s dx = %g m of the %s: raise it with '%s'",
                   "xyz"[a], comm->cutghost[a], split ? "2" : "1.5", needed,
-                  split ? "subdomain faces" : "periodic faces", needed));
+                  split ? "subdomain faces" : "periodic faces", lbdem::engine::ghost_cutoff_command(needed).c_str()));
   }
 }
 
@@ -133,26 +134,24 @@ void FixLbMbb::check_ghost_cutoff() const
 // `subcycle auto` the sub-cycle that gives it contact_steps DEM steps.
 void FixLbMbb::resolve_contact_time()
 {
-  auto *E = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
-      "youngsModulus", "property/global", "peratomtype", atom->ntypes, 0, "lb/mbb", false));
-  auto *poisson = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
-      "poissonsRatio", "property/global", "peratomtype", atom->ntypes, 0, "lb/mbb", false));
   double velocity = options_.contact_velocity.value_or(units_->velocity_to_si(expected_u_max_lattice_));
   double t_c = 1e300;
-  if (E && poisson && velocity > 0.0)
+  if (velocity > 0.0)
     for (int i = 0; i < atom->nlocal; ++i)
       if (atom->mask[i] & groupbit) {
-        const int type = atom->type[i] - 1;
-        t_c = std::min(t_c, lbdem::hertz_contact_time(atom->rmass[i], atom->radius[i], E->compute_vector(type),
-                                                      poisson->compute_vector(type), velocity));
+        const std::optional<lbdem::HertzMaterial> m =
+            options_.contact_material ? options_.contact_material : lbdem::engine::deck_material(lmp, atom->type[i]);
+        if (!m) continue;
+        t_c = std::min(t_c, lbdem::hertz_contact_time(atom->rmass[i], atom->radius[i], m->youngs_modulus,
+                                                      m->poisson, velocity));
       }
   MPI_Allreduce(MPI_IN_PLACE, &t_c, 1, MPI_DOUBLE, MPI_MIN, world);
   if (t_c >= 1e300) {
     if (options_.adaptive && update->dt != cycle_timestep()) set_timestep(cycle_timestep());
     if (options_.subcycle_auto)
-      fail("subcycle auto needs particles in the group, the material (fix property/global "
-           "youngsModulus and poissonsRatio) and an impact velocity (contact_velocity, or a "
-           "planar channel whose U_max gives it)");
+      fail(format("subcycle auto needs particles in the group, their material (%s) and an impact velocity "
+                  "(contact_velocity, or a planar channel whose U_max gives it)",
+                  lbdem::engine::material_hint()));
     return;
   }
   if (options_.subcycle_auto) {

@@ -11,6 +11,11 @@
 
 namespace lbdem {
 
+struct HertzMaterial {
+  double youngs_modulus;  // [Pa]
+  double poisson;
+};
+
 inline double hertz_contact_time(double mass, double radius, double youngs_modulus, double poisson,
                                  double velocity) {
   const double m_eff = 0.5 * mass, r_eff = 0.5 * radius;

@@ -15,7 +15,7 @@ namespace {
 // Every keyword the parser knows, in the order of the doc page's table.
 const char* const keywords[] = {
     "dx", "rho", "nu", "tau", "dt", "gradP", "force", "lattice", "collision", "magic", "subcycle",
-    "contact_steps", "adaptive", "contact_velocity", "mach_limit", "thermo", "refill", "exchange",
+    "contact_steps", "adaptive", "contact_velocity", "contact_material", "mach_limit", "thermo", "refill", "exchange",
     "particle_boundary", "force_average", "lubrication", "lub_cutoff", "lub_min_gap", "lub_pairs", "threads",
     "mass_correction", "gravity", "fluid_weight", "frame_velocity", "wall_velocity", "init_flow",
     "gauge_pressure", "fields", "fields_dir", "fields_units", "checkpoint", "checkpoint_file", "restart_from"};
@@ -86,6 +86,7 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
     // How many values each keyword takes; anything else is unknown.
     int count = 1;
     if (key == "force" || key == "gravity" || key == "frame_velocity") count = 3;
+    else if (key == "contact_material") count = 2;
     else if (key == "wall_velocity") count = 4;
     else if (!known(key))
       fail("unknown keyword " + quoted(key) + " (keywords: " + keyword_list() + ")");
@@ -190,6 +191,12 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
       o.contact_steps = int(n);
     } else if (key == "contact_velocity") {
       o.contact_velocity = positive(key, v, "[m/s] (impact velocity of the Hertz contact time)");
+    } else if (key == "contact_material") {
+      const double E = positive(key, v, "[Pa] (Young's modulus of the particles)");
+      const double poisson = parse_number(key, words[i + 2]);
+      if (!(poisson > -1.0 && poisson < 0.5))
+        fail("contact_material Poisson's ratio = " + words[i + 2] + " must lie in (-1, 0.5)");
+      o.contact_material = HertzMaterial{E, poisson};
     } else if (key == "fields") {
       const long n = parse_integer(key, v);
       if (n < 0) fail("fields = " + v + " must be >= 0 (LBM steps between field outputs; 0 = none)");

@@ -23,6 +23,10 @@
 //                 otherwise (adaptive_subcycle.h)             default: no
 //   contact_velocity V  impact velocity of t_c [m/s]          default: U_max of
 //                 the particle-free channel (required otherwise)
+//   contact_material E nu  the particles' Young's modulus [Pa] and
+//                 Poisson's ratio for t_c    default: the deck's (LIGGGHTS:
+//                 fix property/global; LAMMPS: required, its pair granular
+//                 keeps them to itself)
 //   mach_limit M  largest lattice Mach number |u|/c_s (> 0)    default: 0.5
 //   thermo N      progress line every N LBM steps, 0 = none    default: 1000
 //   refill eq|eq_neq  how uncovered cells are refilled           default: eq
@@ -90,6 +94,7 @@
 
 #include "lbm/lattice.h"
 #include "lbm/particles.h"
+#include "hertz_contact.h"
 #include "initial_flow.h"
 
 namespace lbdem {
@@ -112,6 +117,7 @@ struct LbMbbOptions {
   int contact_steps = 10;
   bool adaptive = false;
   std::optional<double> contact_velocity;  // [m/s]
+  std::optional<HertzMaterial> contact_material;
   double mach_limit = 0.5;
   long thermo = 1000;
   lbm::RefillMethod refill = lbm::RefillMethod::Equilibrium;

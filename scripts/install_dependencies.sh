@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   g++ cmake ninja-build make
   liggghts libliggghts-dev
+  lammps liblammps-dev        # the second engine (lbdem_lammps)
   libopenmpi-dev openmpi-bin
   libeigen3-dev libhdf5-openmpi-dev
   python3 python3-numpy python3-matplotlib python3-scipy python3-h5py

@@ -1,9 +1,11 @@
 # Helpers of the cmake -P scripts that run lbdem decks
-# (test_lbdem_run_deck.cmake, test_lbdem_mpi_compare.cmake,
+# (test_lbdem_run_deck.cmake, test_lbdem_mpi_compare.cmake, test_lbdem_engines_agree.cmake,
 # restart/test_lbdem_restart_compare.cmake).
 
 # lbdem_var_args(<out> <name;value;...>): "-var name value" for each pair.
+# The list may arrive with escaped separators or be undefined (no -DVARS).
 function(lbdem_var_args out vars)
+  string(REPLACE "\\;" ";" vars "${vars}")
   set(args "")
   list(LENGTH vars n)
   if(n GREATER 0)
@@ -16,6 +18,22 @@ function(lbdem_var_args out vars)
     endforeach()
   endif()
   set(${out} "${args}" PARENT_SCOPE)
+endfunction()
+
+# lbdem_run_check_line(<out> <label> <command>...): runs the command (a deck
+# run) and returns the numbers of its "mpi check:" line; stops with the
+# output if the run failed or printed none.
+function(lbdem_run_check_line out label)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output TIMEOUT 600)
+  if(NOT status EQUAL 0 OR NOT output MATCHES "mpi check: ([^\n]*)")
+    message("${output}")
+    message(FATAL_ERROR "${label} failed (exit status ${status}) or printed no 'mpi check:' line")
+  endif()
+  string(REGEX MATCH "mpi check: ([^\n]*)" line "${output}")
+  string(STRIP "${CMAKE_MATCH_1}" numbers)
+  string(REGEX REPLACE " +" ";" numbers "${numbers}")
+  message("${label}: ${numbers}")
+  set(${out} "${numbers}" PARENT_SCOPE)
 endfunction()
 
 # lbdem_compare_numbers(<reference list> <compared list> <relative tolerance> <failure message>):

@@ -19,25 +19,12 @@ list(GET GRID 2 pz)
 math(EXPR np "${px} * ${py} * ${pz}")
 
 get_filename_component(deck_dir ${DECK} DIRECTORY)
-if(NOT DEFINED VARS)
-  set(VARS "")
-endif()
-string(REPLACE "\\;" ";" VARS "${VARS}")
-lbdem_var_args(extra_vars "${VARS}")
+lbdem_var_args(extra_vars "${VARS}")  # VARS as passed on the command line
 function(run_deck ranks gx gy gz out_var)
-  execute_process(
-    COMMAND ${MPIRUN} -np ${ranks} ${LBDEM} -in ${DECK} -log none -var px ${gx} -var py ${gy} -var pz ${gz}
-            -var decks ${deck_dir} ${extra_vars}
-    RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output TIMEOUT 600)
-  if(NOT status EQUAL 0 OR NOT output MATCHES "mpi check: ([^\n]*)")
-    message("${output}")
-    message(FATAL_ERROR "the run on ${gx} x ${gy} x ${gz} ranks failed (exit status ${status}) or printed no 'mpi check:' line")
-  endif()
-  string(REGEX MATCH "mpi check: ([^\n]*)" line "${output}")
-  string(STRIP "${CMAKE_MATCH_1}" numbers)
-  string(REGEX REPLACE " +" ";" numbers "${numbers}")
+  lbdem_run_check_line(numbers "the run on ${gx} x ${gy} x ${gz} ranks"
+    ${MPIRUN} -np ${ranks} ${LBDEM} -in ${DECK} -log none -var px ${gx} -var py ${gy} -var pz ${gz}
+    -var decks ${deck_dir} ${extra_vars})
   set(${out_var} "${numbers}" PARENT_SCOPE)
-  message("${gx} x ${gy} x ${gz} ranks: ${numbers}")
 endfunction()
 
 run_deck(1 1 1 1 reference)

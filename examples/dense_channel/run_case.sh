@@ -12,7 +12,7 @@
 # LBM step may take one DEM step, so the run would go on for up to lambda
 # times as many LBM steps; examples/single_particle_migration runs adaptive
 # in chunks), LBDEM_SKIN
-# sets the neighbour skin in cells (lub_pairs needs it >= lub_cutoff).
+# sets the neighbour skin in cells.
 # LBDEM_DEVELOPED=1 starts the fluid developed (the disks take up the
 # momentum of the fluid they cover).
 # LBDEM_CHECKPOINT=N writes a restart pair (dense.STEP.restart + .h5) every N
@@ -23,6 +23,9 @@
 # the paper's is "exchange standard particle_boundary halfway").
 # LBDEM_FRAME sets the lattice frame's speed along the flow in units of
 # U_max (the deck's `frame`; unset: its default 0.75; 0: the laboratory frame).
+# LBDEM_ENGINE=lammps runs the case under LAMMPS (lbdem_lammps: pair granular
+# with Mindlin tangential history and rolling/twisting resistance, see
+# examples/engines/lammps/hertz.lmp) instead of LIGGGHTS (the default).
 # LBDEM_STEADY_WINDOW=W (LBM steps) stops the case early once <|y_r|> has
 # drifted by less than LBDEM_STEADY_TOL (default 0.003) over the last
 # complete window of W (the deck's steady_window; "steady:" in screen.txt).
@@ -36,6 +39,11 @@ mkdir -p "$out"
 out=$(cd "$out" && pwd)
 dx=4e-5 lambda=150
 bin=${LBDEM_BIN:-$top/build/fix_lbm_coupling}
+case ${LBDEM_ENGINE:-liggghts} in
+  liggghts) executable=lbdem ;;
+  lammps) executable=lbdem_lammps ;;
+  *) echo "run_case.sh: LBDEM_ENGINE=${LBDEM_ENGINE} is not known (liggghts or lammps)" >&2; exit 2 ;;
+esac
 bash "$here/pack_case.sh" "$out/particles.data" "$phi" "$d" "$seed"
 dump_every=$(( steps / 50 > 0 ? steps / 50 : 1 ))
 # The restart pair an interrupted run continues from, and the mean of the
@@ -56,7 +64,7 @@ coupling_var=()
 [ -n "${LBDEM_COUPLING:-}" ] && coupling_var=(-var coupling "$LBDEM_COUPLING")
 [ -n "${LBDEM_FRAME:-}" ] && coupling_var+=(-var frame "$LBDEM_FRAME")
 start=$(date +%s.%N)
-(cd "$out" && ${LBDEM_LAUNCH:-} "$bin/lbdem" -in "$here/in.dense_channel" -log log.lammps -screen screen.txt \
+(cd "$out" && ${LBDEM_LAUNCH:-} "$bin/$executable" -in "$here/in.dense_channel" -log log.lammps -screen screen.txt \
   -var data particles.data -var Re0 "$re0" -var lbm_steps "$steps" -var dump_every "$dump_every" \
   -var lambda $lambda -var collision "$collision" -var tau "${LBDEM_TAU:-1.1}" \
   -var extra "${LBDEM_EXTRA:-lub_pairs no}" -var skin "${LBDEM_SKIN:-0.1}" \

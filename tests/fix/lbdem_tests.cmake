@@ -29,9 +29,46 @@ add_executable(test_random_packing ${lbdem_tests_dir}/test_random_packing.cpp)
 target_link_libraries(test_random_packing PRIVATE lbdem_packing)
 add_test(NAME random_packing COMMAND test_random_packing)
 
-# lbdem_deck_test(<name> <deck> success|failure PATTERNS <regex>... [VARS <name> <value>...])
+# The executable of an engine: lbdem (liggghts, the default) or lbdem_lammps.
+function(lbdem_engine_executable out engine)
+  if(NOT engine OR engine STREQUAL "liggghts")
+    set(${out} $<TARGET_FILE:lbdem> PARENT_SCOPE)
+  elseif(engine STREQUAL "lammps")
+    set(${out} $<TARGET_FILE:lbdem_lammps> PARENT_SCOPE)
+  else()
+    message(FATAL_ERROR "unknown engine '${engine}' (liggghts or lammps)")
+  endif()
+endfunction()
+
+# The tests that run under LAMMPS too: each lbdem_<x> below gets a twin
+# lbdem_lammps_<x>, the same deck with the same expectations run by
+# lbdem_lammps (the decks take their engine's words from examples/engines/).
+set(LBDEM_LAMMPS_TWINS
+  lbdem_poiseuille_2d lbdem_poiseuille_3d_trt lbdem_clear_loop
+  lbdem_bad_keyword lbdem_bad_tau lbdem_bad_dt_and_tau lbdem_bad_box lbdem_bad_timestep lbdem_bad_lattice_3d
+  lbdem_bad_unstable lbdem_bad_unstable_short_run lbdem_bad_second_fix lbdem_bad_overlap_wall
+  lbdem_bad_pair_overlap lbdem_bad_lost_atom lbdem_bad_fast_particle lbdem_bad_gravity_deck
+  lbdem_bad_gravity_missing lbdem_bad_particles
+  lbdem_settling_sphere_quick lbdem_disk_in_shear lbdem_momentum_conservation
+  lbdem_momentum_conservation_force_average lbdem_disks_pass_in_shear
+  lbdem_mpi_poiseuille_2d_x lbdem_mpi_channel_2d_xy lbdem_mpi_dense_channel_x lbdem_mpi_dense_channel_xy
+  lbdem_mpi_box_3d_xz lbdem_restart_1to1 lbdem_restart_2to1 lbdem_restart_inside_cycle)
+
+# Declares the LAMMPS twin of test <name> (see LBDEM_LAMMPS_TWINS) by calling
+# <function> again with ENGINE lammps (a function, not a macro: a macro
+# would evaluate the patterns' backslashes once more).
+function(lbdem_declare_lammps_twin function name)
+  if(NOT arg_ENGINE AND TARGET lbdem_lammps AND "${name}" IN_LIST LBDEM_LAMMPS_TWINS)
+    string(REGEX REPLACE "^lbdem_" "lbdem_lammps_" twin "${name}")
+    cmake_language(CALL ${function} ${twin} ${ARGN} ENGINE lammps)
+  endif()
+endfunction()
+
+# lbdem_deck_test(<name> <deck> success|failure PATTERNS <regex>... [VARS <name> <value>...]
+#                 [ENGINE liggghts|lammps])
 function(lbdem_deck_test name deck expect)
-  cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "PATTERNS;VARS")
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "ENGINE" "PATTERNS;VARS")
+  lbdem_engine_executable(executable "${arg_ENGINE}")
   # Lists cross the command line as one argument with escaped separators.
   string(REPLACE ";" "\\;" patterns "${arg_PATTERNS}")
   string(REPLACE ";" "\\;" vars "${arg_VARS}")
@@ -39,11 +76,12 @@ function(lbdem_deck_test name deck expect)
   file(MAKE_DIRECTORY ${work_dir})
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND}
-      -DLBDEM=$<TARGET_FILE:lbdem> -DDECK=${deck} -DDECKS=${lbdem_decks}
+      -DLBDEM=${executable} -DDECK=${deck} -DDECKS=${lbdem_decks}
       -DEXPECT=${expect} "-DPATTERNS=${patterns}" "-DVARS=${vars}"
       -P ${lbdem_tests_dir}/test_lbdem_run_deck.cmake
     WORKING_DIRECTORY ${work_dir})
   set_tests_properties(${name} PROPERTIES LABELS lbdem TIMEOUT 600)
+  lbdem_declare_lammps_twin(lbdem_deck_test ${name} ${deck} ${expect} PATTERNS ${arg_PATTERNS} VARS ${arg_VARS})
 endfunction()
 
 # (a) a pure-fluid channel runs, reports its set-up and reaches Poiseuille flow.
@@ -250,15 +288,22 @@ lbdem_deck_test(lbdem_adaptive_subcycle ${lbdem_decks}/in.adaptive_vs_fixed
 
 # LIGGGHTS integrates a 2D disk with I = m r^2 / 2: sliding spin-up rate 2 mu g / r within 2 %.
 lbdem_deck_test(lbdem_disk_inertia_2d ${lbdem_decks}/in.disk_inertia_2d success PATTERNS "disk inertia check: PASS")
+# Under LAMMPS: `nve/sphere disc` (examples/engines/lammps/words.lmp) gives the
+# disk's inertia, told from a sphere's (ratio 0.8) by the midpoint 0.9.
+if(TARGET lbdem_lammps)
+  lbdem_deck_test(lbdem_lammps_disk_inertia_2d ${lbdem_decks}/in.disk_inertia_2d success
+    PATTERNS "disk inertia check: PASS" VARS tol 0.1 ENGINE lammps)
+endif()
 
 # MPI: the same deck on 1 rank and on a rank grid agrees to round-off
 # (particle positions and velocities summed, fluid momentum, largest speed,
 # held force after 300 LBM steps with particles crossing the rank faces).
 find_program(LBDEM_MPIEXEC NAMES mpirun mpiexec REQUIRED)
-# lbdem_mpi_test(name deck px py pz [TOL t] [VARS name value ...]): round-off
+# lbdem_mpi_test(name deck px py pz [TOL t] [VARS name value ...] [ENGINE e]): round-off
 # (1e-9) unless TOL says otherwise.
 function(lbdem_mpi_test name deck px py pz)
-  cmake_parse_arguments(PARSE_ARGV 5 arg "" "TOL" "VARS")
+  cmake_parse_arguments(PARSE_ARGV 5 arg "" "TOL;ENGINE" "VARS")
+  lbdem_engine_executable(executable "${arg_ENGINE}")
   if(NOT arg_TOL)
     set(arg_TOL 1e-9)
   endif()
@@ -268,11 +313,12 @@ function(lbdem_mpi_test name deck px py pz)
     set(vars_arg "-DVARS=${escaped}")
   endif()
   add_test(NAME ${name}
-    COMMAND ${CMAKE_COMMAND} -DLBDEM=$<TARGET_FILE:lbdem>
+    COMMAND ${CMAKE_COMMAND} -DLBDEM=${executable}
       "-DMPIRUN=${LBDEM_MPIEXEC}\\;--allow-run-as-root\\;--oversubscribe" -DDECK=${deck}
       "-DGRID=${px}\\;${py}\\;${pz}" -DREL_TOL=${arg_TOL} ${vars_arg}
       -P ${lbdem_tests_dir}/test_lbdem_mpi_compare.cmake)
   set_tests_properties(${name} PROPERTIES LABELS lbdem PROCESSORS 2)
+  lbdem_declare_lammps_twin(lbdem_mpi_test ${name} ${deck} ${px} ${py} ${pz} TOL ${arg_TOL} VARS ${arg_VARS})
 endfunction()
 lbdem_mpi_test(lbdem_mpi_poiseuille_2d_x ${lbdem_decks}/in.mpi_poiseuille_2d 2 1 1)
 lbdem_mpi_test(lbdem_mpi_poiseuille_2d_y ${lbdem_decks}/in.mpi_poiseuille_2d 1 2 1)
@@ -296,6 +342,21 @@ lbdem_mpi_test(lbdem_mpi_dense_channel_linear_x ${lbdem_decks}/in.mpi_dense_chan
 lbdem_mpi_test(lbdem_mpi_dense_channel_frame_y ${lbdem_decks}/in.mpi_dense_channel 1 2 1
   VARS frame 0.75)
 lbdem_mpi_test(lbdem_mpi_box_3d_x ${lbdem_decks}/in.mpi_box_3d 2 1 1)
+
+# Both engines on the same scene: the dense channel's 44 disks (200 LBM
+# steps, no contact yet) and the 3D box's spheres give the same particles and
+# fluid to round-off (1e-9, as 1 rank against 2) under LIGGGHTS and LAMMPS.
+function(lbdem_engines_agree_test name deck)
+  if(NOT TARGET lbdem_lammps)
+    return()
+  endif()
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DLIGGGHTS_EXE=$<TARGET_FILE:lbdem> -DLAMMPS_EXE=$<TARGET_FILE:lbdem_lammps>
+      -DDECK=${deck} -DREL_TOL=1e-9 -P ${lbdem_tests_dir}/test_lbdem_engines_agree.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS lbdem)
+endfunction()
+lbdem_engines_agree_test(lbdem_engines_agree_dense_channel ${lbdem_decks}/in.mpi_dense_channel)
+lbdem_engines_agree_test(lbdem_engines_agree_box_3d ${lbdem_decks}/in.mpi_box_3d)
 lbdem_mpi_test(lbdem_mpi_box_3d_xz ${lbdem_decks}/in.mpi_box_3d 2 1 2)
 
 # Two disks pass each other in shear and part again (the reference pressure

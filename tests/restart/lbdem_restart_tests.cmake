@@ -32,18 +32,20 @@ set(restart_decks ${PROJECT_SOURCE_DIR}/tests/restart/decks)
 set(restart_work ${CMAKE_CURRENT_BINARY_DIR}/lbdem_tests)
 
 function(lbdem_restart_test name write_grid read_grid tolerance)
-  cmake_parse_arguments(PARSE_ARGV 4 arg "" "" "VARS")
+  cmake_parse_arguments(PARSE_ARGV 4 arg "" "ENGINE" "VARS")
+  lbdem_engine_executable(executable "${arg_ENGINE}")
   string(REPLACE ";" "\\;" vars "${arg_VARS}")
   string(REPLACE ";" "\\;" write_grid "${write_grid}")
   string(REPLACE ";" "\\;" read_grid "${read_grid}")
   file(MAKE_DIRECTORY ${restart_work}/${name})
   add_test(NAME ${name}
-    COMMAND ${CMAKE_COMMAND} -DLBDEM=$<TARGET_FILE:lbdem>
+    COMMAND ${CMAKE_COMMAND} -DLBDEM=${executable}
       "-DMPIRUN=${LBDEM_MPIEXEC}\\;--allow-run-as-root\\;--oversubscribe"
       -DDECK=${restart_decks}/in.restart_channel_2d "-DWRITE=${write_grid}" "-DREAD=${read_grid}"
       -DREL_TOL=${tolerance} "-DVARS=${vars}" -P ${PROJECT_SOURCE_DIR}/tests/restart/test_lbdem_restart_compare.cmake
     WORKING_DIRECTORY ${restart_work}/${name})
   set_tests_properties(${name} PROPERTIES LABELS lbdem PROCESSORS 2 TIMEOUT 900)
+  lbdem_declare_lammps_twin(lbdem_restart_test ${name} "${write_grid}" "${read_grid}" ${tolerance} VARS ${arg_VARS})
 endfunction()
 
 lbdem_restart_test(lbdem_restart_1to1 "1;1" "1;1" 1e-12)

@@ -18,7 +18,7 @@
 //
 // The member types come from the installed headers, so a LIGGGHTS whose
 // tables have another type fails to compile here instead of misbehaving.
-#include "liggghts_private_access.h"
+#include "private_access.h"
 
 #include "input.h"
 #include "modify.h"

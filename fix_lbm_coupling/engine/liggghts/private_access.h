@@ -1,7 +1,7 @@
 // Access to two style tables LIGGGHTS 3.8.0 keeps private: Modify's fix map
 // (fix style name -> creator) and Input's command map (command name ->
 // creator). lbdem adds its fix style to the first and hooks the second; see
-// liggghts_private_access.cpp for how, and lbdem_styles.cpp for why.
+// private_access.cpp for how, and engine/styles.h for why.
 #pragma once
 
 #include <map>
