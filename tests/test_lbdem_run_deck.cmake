@@ -5,11 +5,15 @@
 #
 #   cmake -DLBDEM=<lbdem executable> -DDECK=<input deck> -DDECKS=<deck folder>
 #         -DEXPECT=success|failure -DPATTERNS=<regex>[;<regex>...]
-#         [-DVARS=<name>;<value>;...] -P test_lbdem_run_deck.cmake
+#         [-DVARS=<name>;<value>;...] [-DABSENT=<regex>[;<regex>...]]
+#         -P test_lbdem_run_deck.cmake
 #
 # success: exit status 0, no "ERROR" line, every pattern found.
 # failure: non-zero exit status, an "ERROR: Fix lb/mbb:" line, every pattern
 #          found (the message must say what is wrong).
+# ABSENT: none of these may appear in the output or the exit status (which
+#          names the signal of a process that crashed, e.g. "Segmentation
+#          fault"), for example a crash on the way out after the message.
 foreach(required LBDEM DECK DECKS EXPECT PATTERNS)
   if(NOT DEFINED ${required})
     message(FATAL_ERROR "test_lbdem_run_deck.cmake: -D${required}=... is required")
@@ -19,6 +23,7 @@ endforeach()
 # The lists arrive with escaped separators (see lbdem_deck_test()).
 string(REPLACE "\\;" ";" PATTERNS "${PATTERNS}")
 string(REPLACE "\\;" ";" VARS "${VARS}")
+string(REPLACE "\\;" ";" ABSENT "${ABSENT}")
 string(REPLACE "\\;" ";" LBDEM "${LBDEM}")  # an MPI launcher may come first
 
 include(${CMAKE_CURRENT_LIST_DIR}/lbdem_script_helpers.cmake)
@@ -60,6 +65,12 @@ string(REGEX REPLACE "(^|\n)if [^\n]*" "\\1" checked "${output}")
 foreach(pattern IN LISTS PATTERNS)
   if(NOT checked MATCHES "${pattern}")
     string(APPEND problems "\n  missing: ${pattern}")
+  endif()
+endforeach()
+
+foreach(pattern IN LISTS ABSENT)
+  if("${output}\nexit status: ${status}" MATCHES "${pattern}")
+    string(APPEND problems "\n  found what must not be there: ${pattern}")
   endif()
 endforeach()
 

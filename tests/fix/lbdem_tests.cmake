@@ -305,6 +305,8 @@ lbdem_deck_test(lbdem_disks_pass_in_shear ${lbdem_decks}/in.disks_pass_in_shear 
 
 # Restarts (write_restart / read_restart with the fluid checkpoint).
 include(${PROJECT_SOURCE_DIR}/tests/restart/lbdem_restart_tests.cmake)
+# A full disk while writing fields or checkpoints: the message, no crash.
+include(${PROJECT_SOURCE_DIR}/tests/io/lbdem_full_disk_tests.cmake)
 
 # mass_correction: the mean fluid density of the dense channel stays at
 # rho_f (relative change below 1e-9 after 200 LBM steps; without the

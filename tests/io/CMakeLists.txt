@@ -12,6 +12,10 @@
 #                                     replaced whole, failures name the call
 #   io_refusals_2ranks                a mistake on one rank fails both ranks
 #   io_killed_write                   runs killed mid-write leave whole files
+#   io_full_disk_1rank, _2ranks       a full disk (a file-size limit) fails
+#                                     field and checkpoint writes with a
+#                                     message, nothing of HDF5 left open, the
+#                                     previous files whole, MPI_Finalize safe
 #   io_write_timing_smoke             the timing program of the README runs
 
 enable_language(C)  # FindHDF5 probes its C component with the C compiler
@@ -35,6 +39,7 @@ endfunction()
 io_test_program(test_io_write_cases)
 io_test_program(test_io_atomic HDF5::HDF5)
 io_test_program(io_write_timing)
+io_test_program(test_io_full_disk HDF5::HDF5)
 
 # Each run starts from an empty folder, so nothing of an earlier run counts.
 add_test(NAME io_clear_output COMMAND ${CMAKE_COMMAND} -E rm -rf ${io_out})
@@ -61,6 +66,12 @@ set_tests_properties(io_refusals_2ranks PROPERTIES FIXTURES_REQUIRED io_clean PR
 add_test(NAME io_killed_write COMMAND ${IO_TEST_PYTHON} ${io_src}/check_io_killed_write.py
                                       $<TARGET_FILE:test_io_atomic> ${io_out}/killed)
 set_tests_properties(io_atomic_write io_killed_write PROPERTIES FIXTURES_REQUIRED io_clean)
+
+add_test(NAME io_full_disk_1rank COMMAND test_io_full_disk ${io_out}/full_disk1)
+add_test(NAME io_full_disk_2ranks COMMAND ${mpirun} $<TARGET_FILE:test_io_full_disk> ${io_out}/full_disk2)
+# A hang in a collective call after a failure on one rank must fail, not stall.
+set_tests_properties(io_full_disk_1rank io_full_disk_2ranks PROPERTIES FIXTURES_REQUIRED io_clean TIMEOUT 120)
+set_tests_properties(io_full_disk_2ranks PROPERTIES PROCESSORS 2)
 
 add_test(NAME io_write_timing_smoke COMMAND io_write_timing ${io_out}/timing 2 channel 40 10 box 8)
 set_tests_properties(io_write_timing_smoke PROPERTIES FIXTURES_REQUIRED io_clean)

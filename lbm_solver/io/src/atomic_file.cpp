@@ -1,5 +1,8 @@
 #include "atomic_file.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -41,6 +44,18 @@ void write_text_atomically(MPI_Comm comm, const std::string& path, const std::st
       throw_errno("writing", temporary, error);
     }
     rename_or_throw(temporary, path);
+  });
+}
+
+void reserve_space(MPI_Comm comm, const std::string& temporary, std::uint64_t bytes) {
+  run_on_root(comm, [&] {
+    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) return;
+    const int error = posix_fallocate(fd, 0, off_t(bytes));  // returns the error, errno is not set
+    ::close(fd);
+    if (error == ENOSPC || error == EFBIG || error == EDQUOT)
+      throw std::runtime_error("lbm_io: no room for '" + temporary + "': reserving its " + std::to_string(bytes) +
+                               " bytes failed: " + std::strerror(error));
   });
 }
 

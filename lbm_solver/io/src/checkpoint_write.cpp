@@ -109,13 +109,20 @@ void write_checkpoint(const std::string& path, const Lattice& lattice, const Par
   });
   const bool moving_walls = any_moving_wall(lattice, comm);
   const std::string temporary = io::temporary_path(path);
+  const std::array<int, 3> n = io::lattice_block(lattice, 1).lattice_size;
+  const std::uint64_t cells = std::uint64_t(n[0]) * std::uint64_t(n[1]) * std::uint64_t(n[2]);
+  const std::uint64_t reserve = io::reserve_bytes(
+      cells * (8 * std::uint64_t(lattice.q()) + 1 + (moving_walls ? 24 : 0) + (all ? 8 : 0)));
   try {
     {
+      // A full disk must fail before HDF5 holds the file (atomic_file.h).
+      io::reserve_space(comm, temporary, reserve);
       io::Handle access(io::checked(io::mpio_file_access(comm, temporary), "H5Pcopy", "file access list", temporary),
                         H5Pclose);
       io::Handle file(io::checked(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()),
                                   "H5Fcreate", "", temporary),
                       H5Fclose);
+      io::reserve_space(comm, temporary, reserve);  // again: H5Fcreate truncated the file
       io::Handle transfer(io::checked(io::collective_transfer(temporary), "H5Pcopy", "transfer list", temporary),
                           H5Pclose);
       const io::OpenFile f{file.get(), temporary};

@@ -25,7 +25,10 @@ inline void check(herr_t status, const char* call, const std::string& object,
 
 // Owns an HDF5 identifier. close() reports a failed close (a file's close is
 // where its data reach the disk); the destructor, run while unwinding after an
-// error, closes silently.
+// error, closes silently. Neither can undo a failed H5Fclose: HDF5 1.10 then
+// keeps an id to a freed file and crashes on it at exit, which is why the
+// writers reserve a file's room on disk before HDF5 writes it (reserve_space
+// in atomic_file.h).
 class Handle {
  public:
   using Closer = herr_t (*)(hid_t);

@@ -1,5 +1,6 @@
 #include "hdf5_field_file.h"
 
+#include "atomic_file.h"
 #include "hdf5_blocks.h"
 #include "hdf5_checked.h"
 
@@ -80,15 +81,30 @@ void write_dataset(const OpenFile& f, hid_t transfer, const DatasetSpec& d, cons
   }
 }
 
+std::uint64_t data_bytes(const FieldWriterConfig& c, const std::vector<DatasetSpec>& datasets) {
+  const std::uint64_t cells = std::uint64_t(c.lattice_size[0]) * std::uint64_t(c.lattice_size[1]) *
+                              std::uint64_t(c.lattice_size[2]);
+  std::uint64_t bytes = 0;
+  for (const DatasetSpec& d : datasets) {
+    const std::uint64_t size = d.storage == Storage::Float64 ? 8 : d.storage == Storage::UInt8 ? 1 : 4;
+    bytes += cells * std::uint64_t(d.components) * size;
+  }
+  return bytes;
+}
+
 }  // namespace
 
 void write_field_file(const std::string& path, MPI_Comm comm, const FieldWriterConfig& config,
                       const std::vector<DatasetSpec>& datasets, long step, double time,
                       const BlockData& data) {
+  // A full disk must fail before HDF5 holds the file (atomic_file.h).
+  const std::uint64_t reserve = reserve_bytes(data_bytes(config, datasets));
+  reserve_space(comm, path, reserve);
   Handle access(checked(mpio_file_access(comm, path), "H5Pcopy", "file access list", path), H5Pclose);
   Handle file(checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), "H5Fcreate",
                       "", path),
               H5Fclose);
+  reserve_space(comm, path, reserve);  // again: H5Fcreate truncated the file
   Handle transfer(checked(collective_transfer(path), "H5Pcopy", "transfer list", path), H5Pclose);
 
   const OpenFile f{file.get(), path};
