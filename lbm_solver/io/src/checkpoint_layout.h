@@ -13,7 +13,7 @@
 namespace lbm::io {
 
 inline constexpr const char* checkpoint_format = "lbm_solver checkpoint";
-inline constexpr int checkpoint_version = 1;
+inline constexpr int checkpoint_version = 2;  // 2: a checksum on every dataset (1: none)
 inline constexpr const char* populations_dataset = "populations";  // f_i - w_i, (nz, ny, nx, Q)
 inline constexpr const char* flag_dataset = "flag";                // CellFlag, (nz, ny, nx)
 inline constexpr const char* wall_velocity_dataset = "wall_velocity";  // (nz, ny, nx, 3), if any MovingWall

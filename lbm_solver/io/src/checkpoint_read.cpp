@@ -1,13 +1,17 @@
 // read_checkpoint (lbm/checkpoint.h): the header is read and compared with
 // the lattice first (a mismatch names every parameter that differs), then
-// the time is restored before the cells, because where write_cell puts a
-// cell's populations depends on the parity of the time (AA pattern).
+// every dataset is read and checked against its checksum, and only then is
+// the lattice touched: the time first, because where write_cell puts a
+// cell's populations depends on the parity of the time (AA pattern), then
+// the cells.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <vector>
 
+#include "block_checksum.h"
 #include "checkpoint_layout.h"
 #include "collective_errors.h"
 #include "hdf5_checked.h"
@@ -45,6 +49,13 @@ CheckpointHeader read_header(const io::OpenFile& f) {
     refuse(f.path, "is not an lbm_solver checkpoint (no format attribute '" + std::string(io::checkpoint_format) + "')");
   int version = 0;
   io::read_attribute(f, f.id, "/", "format_version", H5T_NATIVE_INT, 1, &version);
+  // Version 1 had no checksums: refused rather than read unverified, since a
+  // damaged file would resume the run into a wrong state without a word.
+  if (version == 1)
+    refuse(f.path, "has checkpoint format version 1, written before checkpoints carried checksums; this build "
+                   "reads version " + std::to_string(io::checkpoint_version) +
+                   " only, so that a damaged file cannot resume a run: resume it with the build that wrote it, "
+                   "or start the run again");
   if (version != io::checkpoint_version)
     refuse(f.path, "has checkpoint format version " + std::to_string(version) + "; this build reads version " +
                        std::to_string(io::checkpoint_version));
@@ -98,39 +109,77 @@ void check_matches(const std::string& path, const CheckpointHeader& h, const Lat
   if (!diff.empty()) refuse(path, "was written by another lattice: " + diff);
 }
 
-void read_cells(const io::OpenFile& f, hid_t transfer, Lattice& lattice, ParticleCoupling* coupling) {
-  const int q = lattice.q();
+// A dataset's block, read and verified against the dataset's checksum
+// (block_checksum.h): a file damaged anywhere in the data is refused here,
+// by every rank alike, as the ranks' shares are summed before comparing.
+template <class T>
+std::vector<T> read_verified(const io::OpenFile& f, MPI_Comm comm, hid_t transfer, const char* name,
+                             const io::BlockShape& shape, hid_t memory_type) {
+  std::vector<T> values(shape.block.cells() * std::size_t(shape.components));
+  io::read_block_dataset(f, transfer, name, shape, memory_type, values.data());
+  const std::string what = "dataset '/" + std::string(name) + "'";
+  io::Handle dataset(io::checked(H5Dopen2(f.id, name, H5P_DEFAULT), "H5Dopen2", what, f.path), H5Dclose);
+  if (!io::has_attribute(f, dataset.get(), io::checksum_attribute))
+    throw std::runtime_error("lbm::read_checkpoint: '" + f.path + "', " + what +
+                             ": no checksum attribute: the checkpoint is damaged");
+  std::uint64_t stored = 0;
+  io::read_attribute(f, dataset.get(), what, io::checksum_attribute, H5T_NATIVE_UINT64, 1, &stored);
+  const std::uint64_t computed = io::sum_over_ranks(comm, io::block_checksum(shape, values.data()));
+  if (computed != stored) {
+    char numbers[96];
+    std::snprintf(numbers, sizeof numbers, "its data sum to %016llx, its checksum says %016llx",
+                  static_cast<unsigned long long>(computed), static_cast<unsigned long long>(stored));
+    throw std::runtime_error("lbm::read_checkpoint: '" + f.path + "', " + what +
+                             ": checksum mismatch: the checkpoint is damaged (" + numbers + ")");
+  }
+  return values;
+}
+
+// The cells of this rank's block, every dataset verified before any of it
+// reaches the lattice.
+struct CellData {
+  std::vector<std::uint8_t> flags;
+  std::vector<double> wall_velocity;  // empty: the file has none
+  std::vector<double> populations;
+  std::vector<std::int64_t> cover_tags;  // empty: the file has none, or no coupling is restored
+};
+
+CellData read_cells(const io::OpenFile& f, hid_t transfer, const Lattice& lattice, bool with_coupling) {
+  const MPI_Comm comm = io::lattice_comm(lattice);
   const io::BlockShape cells = io::lattice_block(lattice, 1);
-  const std::size_t n = cells.block.cells();
-  std::vector<std::uint8_t> flags(n);
-  io::read_block_dataset(f, transfer, io::flag_dataset, cells, H5T_NATIVE_UINT8, flags.data());
-  for (std::uint8_t v : flags)
+  CellData d;
+  d.flags = read_verified<std::uint8_t>(f, comm, transfer, io::flag_dataset, cells, H5T_NATIVE_UINT8);
+  // After the checksum, a flag out of range is a writer's fault, not damage.
+  for (std::uint8_t v : d.flags)
     if (v > std::uint8_t(CellFlag::Obstacle)) refuse(f.path, "is corrupt: cell flag " + std::to_string(v) + " in /flag");
+  if (io::has_dataset(f, io::wall_velocity_dataset))
+    d.wall_velocity = read_verified<double>(f, comm, transfer, io::wall_velocity_dataset,
+                                            io::lattice_block(lattice, 3), H5T_NATIVE_DOUBLE);
+  d.populations = read_verified<double>(f, comm, transfer, io::populations_dataset,
+                                        io::lattice_block(lattice, lattice.q()), H5T_NATIVE_DOUBLE);
+  if (with_coupling && io::has_dataset(f, io::cover_tag_dataset))
+    d.cover_tags = read_verified<std::int64_t>(f, comm, transfer, io::cover_tag_dataset, cells, H5T_NATIVE_INT64);
+  return d;
+}
+
+void restore_cells(const CellData& d, Lattice& lattice, ParticleCoupling* coupling) {
+  const std::size_t q = std::size_t(lattice.q());
   io::for_each_block_cell(lattice, [&](int x, int y, int z, std::size_t k) {
-    lattice.set_flag(x, y, z, CellFlag(flags[k]));
+    lattice.set_flag(x, y, z, CellFlag(d.flags[k]));
   });
-  if (io::has_dataset(f, io::wall_velocity_dataset)) {
-    std::vector<double> u(3 * n);
-    io::read_block_dataset(f, transfer, io::wall_velocity_dataset, io::lattice_block(lattice, 3), H5T_NATIVE_DOUBLE,
-                           u.data());
+  if (!d.wall_velocity.empty())
     io::for_each_block_cell(lattice, [&](int x, int y, int z, std::size_t k) {
-      if (flags[k] == std::uint8_t(CellFlag::MovingWall))
-        lattice.set_wall_velocity(x, y, z, {u[3 * k], u[3 * k + 1], u[3 * k + 2]});
+      const double* u = &d.wall_velocity[3 * k];
+      if (d.flags[k] == std::uint8_t(CellFlag::MovingWall)) lattice.set_wall_velocity(x, y, z, {u[0], u[1], u[2]});
     });
-  }
-  {
-    std::vector<double> g(n * std::size_t(q));
-    io::read_block_dataset(f, transfer, io::populations_dataset, io::lattice_block(lattice, q), H5T_NATIVE_DOUBLE,
-                           g.data());
-    io::for_each_block_cell(lattice, [&](int x, int y, int z, std::size_t k) {
-      lattice.write_shifted_cell(x, y, z, &g[k * std::size_t(q)]);
-    });
-  }
+  io::for_each_block_cell(lattice, [&](int x, int y, int z, std::size_t k) {
+    lattice.write_shifted_cell(x, y, z, &d.populations[k * q]);
+  });
   if (!coupling) return;
-  std::vector<std::int64_t> tags(n, -1);
-  if (io::has_dataset(f, io::cover_tag_dataset))
-    io::read_block_dataset(f, transfer, io::cover_tag_dataset, cells, H5T_NATIVE_INT64, tags.data());
-  coupling->restore_previous_cover(tags);
+  if (d.cover_tags.empty())
+    coupling->restore_previous_cover(std::vector<std::int64_t>(d.flags.size(), -1));  // none covered
+  else
+    coupling->restore_previous_cover(d.cover_tags);
 }
 
 }  // namespace
@@ -157,9 +206,10 @@ CheckpointHeader read_checkpoint(const std::string& path, Lattice& lattice, Part
     const io::OpenFile f{file.get(), path};
     header = read_header(f);
     check_matches(path, header, lattice, shape);
-    lattice.restore_time(header.time);  // first: the cells' slots follow its parity
-    read_cells(f, transfer.get(), lattice, coupling);
+    const CellData cells = read_cells(f, transfer.get(), lattice, coupling != nullptr);
     file.close("H5Fclose", "", path);
+    lattice.restore_time(header.time);  // first: the cells' slots follow its parity
+    restore_cells(cells, lattice, coupling);
   } catch (const std::runtime_error& e) {
     const std::string text = e.what();
     if (text.rfind("lbm::read_checkpoint:", 0) == 0) throw;

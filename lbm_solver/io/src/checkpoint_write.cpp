@@ -1,11 +1,12 @@
 // write_checkpoint (lbm/checkpoint.h): the lattice's parameters as root
-// attributes, then its block of each global array, into <path>.tmp, renamed
-// when complete.
+// attributes, then its block of each global array with the array's checksum
+// (block_checksum.h), into <path>.tmp, renamed when complete.
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
 
 #include "atomic_file.h"
+#include "block_checksum.h"
 #include "checkpoint_layout.h"
 #include "collective_errors.h"
 #include "hdf5_checked.h"
@@ -52,7 +53,24 @@ bool any_moving_wall(const Lattice& lattice, MPI_Comm comm) {
   return any != 0;
 }
 
-void write_datasets(const io::OpenFile& f, hid_t transfer, const Lattice& lattice,
+// Writes one dataset and its checksum (block_checksum.h), the sum of every
+// rank's share: the attribute is the same on every rank, as parallel HDF5
+// requires of what all ranks write.
+template <class T>
+void write_dataset_with_checksum(const io::OpenFile& f, MPI_Comm comm, hid_t transfer, const char* name,
+                                 const io::BlockShape& shape, hid_t file_type, hid_t memory_type,
+                                 const std::vector<T>& values, const char* attribute = nullptr,
+                                 const char* text = nullptr) {
+  const std::uint64_t checksum = io::sum_over_ranks(comm, io::block_checksum(shape, values.data()));
+  io::write_block_dataset(f, transfer, name, shape, file_type, memory_type, values.data(),
+                          [&](hid_t dataset, const std::string& what) {
+                            io::write_attribute(f, dataset, what, io::checksum_attribute, H5T_STD_U64LE,
+                                                H5T_NATIVE_UINT64, 1, &checksum);
+                            if (attribute) io::write_string_attribute(f, dataset, what, attribute, text);
+                          });
+}
+
+void write_datasets(const io::OpenFile& f, MPI_Comm comm, hid_t transfer, const Lattice& lattice,
                     const ParticleCoupling* coupling, bool moving_walls) {
   const int q = lattice.q();
   const io::BlockShape cells = io::lattice_block(lattice, 1);
@@ -62,22 +80,16 @@ void write_datasets(const io::OpenFile& f, hid_t transfer, const Lattice& lattic
     io::for_each_block_cell(lattice, [&](int x, int y, int z, std::size_t k) {
       lattice.read_shifted_cell(x, y, z, &g[k * std::size_t(q)]);
     });
-    io::write_block_dataset(f, transfer, io::populations_dataset, io::lattice_block(lattice, q), H5T_IEEE_F64LE,
-                            H5T_NATIVE_DOUBLE, g.data(), [&](hid_t dataset, const std::string& what) {
-                              io::write_string_attribute(f, dataset, what, "meaning",
-                                                         "f_i - w_i: each cell's populations of its next "
-                                                         "collision minus the rest weights");
-                            });
+    write_dataset_with_checksum(f, comm, transfer, io::populations_dataset, io::lattice_block(lattice, q),
+                                H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, g, "meaning",
+                                "f_i - w_i: each cell's populations of its next collision minus the rest weights");
   }
   std::vector<std::uint8_t> flags(n);
   io::for_each_block_cell(lattice, [&](int x, int y, int z, std::size_t k) {
     flags[k] = std::uint8_t(lattice.flag(x, y, z));
   });
-  io::write_block_dataset(f, transfer, io::flag_dataset, cells, H5T_STD_U8LE, H5T_NATIVE_UINT8, flags.data(),
-                          [&](hid_t dataset, const std::string& what) {
-                            io::write_string_attribute(f, dataset, what, "values",
-                                                       "0 Fluid, 1 Wall, 2 MovingWall, 3 Obstacle");
-                          });
+  write_dataset_with_checksum(f, comm, transfer, io::flag_dataset, cells, H5T_STD_U8LE, H5T_NATIVE_UINT8, flags,
+                              "values", "0 Fluid, 1 Wall, 2 MovingWall, 3 Obstacle");
   if (moving_walls) {
     std::vector<double> u(3 * n, 0.0);
     io::for_each_block_cell(lattice, [&](int x, int y, int z, std::size_t k) {
@@ -85,13 +97,13 @@ void write_datasets(const io::OpenFile& f, hid_t transfer, const Lattice& lattic
       const std::array<double, 3> w = lattice.wall_velocity(x, y, z);
       for (int a = 0; a < 3; ++a) u[3 * k + std::size_t(a)] = w[std::size_t(a)];
     });
-    io::write_block_dataset(f, transfer, io::wall_velocity_dataset, io::lattice_block(lattice, 3), H5T_IEEE_F64LE,
-                            H5T_NATIVE_DOUBLE, u.data());
+    write_dataset_with_checksum(f, comm, transfer, io::wall_velocity_dataset, io::lattice_block(lattice, 3),
+                                H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, u);
   }
   if (coupling) {
     const std::vector<std::int64_t> tags = coupling->previous_cover_tags();
-    io::write_block_dataset(f, transfer, io::cover_tag_dataset, cells, H5T_STD_I64LE, H5T_NATIVE_INT64,
-                            tags.data());
+    write_dataset_with_checksum(f, comm, transfer, io::cover_tag_dataset, cells, H5T_STD_I64LE, H5T_NATIVE_INT64,
+                                tags);
   }
 }
 
@@ -127,7 +139,7 @@ void write_checkpoint(const std::string& path, const Lattice& lattice, const Par
                           H5Pclose);
       const io::OpenFile f{file.get(), temporary};
       write_header(f, lattice, io::lattice_block(lattice, 1), counters);
-      write_datasets(f, transfer.get(), lattice, coupling, moving_walls);
+      write_datasets(f, comm, transfer.get(), lattice, coupling, moving_walls);
       file.close("H5Fclose", "", temporary);
     }
     io::commit_file(comm, temporary, path);

@@ -19,7 +19,9 @@
 // the previous checkpoint whole. Errors throw std::runtime_error on every
 // rank, naming the file and what is wrong: reading refuses a file of another
 // lattice size, stencil, Q, collision, tau, TRT magic parameter or storage
-// precision, and a corrupt or truncated file.
+// precision, a corrupt or truncated file, and one whose data do not match
+// their checksums (every dataset carries one: "checksum mismatch: the
+// checkpoint is damaged", naming the dataset), before touching the lattice.
 #pragma once
 
 #include <array>
