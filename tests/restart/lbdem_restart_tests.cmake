@@ -23,7 +23,7 @@
 #   lbdem_bad_restart_*        a checkpoint of another lattice size, of another
 #                              DEM step, of another LBM step than the restart
 #                              file, of another lattice frame, truncated,
-#                              missing: refused by name
+#                              damaged (200 kB zeroed), missing: refused by name
 #   lbdem_example_restart_*    examples/restart_channel: in.first, then
 #                              in.resume on 2 ranks
 #   study_case_resume          a study case (run_case.sh) interrupted after a
@@ -94,6 +94,19 @@ lbdem_deck_test(lbdem_bad_restart_truncated ${restart_decks}/in.restart_fluid_2d
 set_tests_properties(lbdem_bad_restart_size lbdem_bad_restart_step lbdem_bad_restart_frame PROPERTIES
                      FIXTURES_REQUIRED lbdem_checkpoint)
 set_tests_properties(lbdem_bad_restart_truncated PROPERTIES FIXTURES_REQUIRED lbdem_truncated)
+# A checkpoint with 200 kB zeroed in the middle of its populations (where
+# h5py says their data lie), as a damaged disk or copy would leave it: HDF5
+# reads it without complaint, the checksum refuses it (at the checkpoint's
+# DEM step, so that nothing else would stop the run resuming from it).
+set(damaged ${restart_work}/damaged_checkpoint.h5)
+add_test(NAME lbdem_restart_make_damaged
+  COMMAND /usr/bin/python3 -c "import h5py; f = h5py.File('${checkpoint}', 'r'); d = f['populations'].id; a, n = d.get_offset(), d.get_storage_size(); f.close(); assert n > 204800; b = bytearray(open('${checkpoint}', 'rb').read()); m = a + n // 2; b[m - 102400:m + 102400] = bytes(204800); open('${damaged}', 'wb').write(b)")
+set_tests_properties(lbdem_restart_make_damaged PROPERTIES FIXTURES_REQUIRED lbdem_checkpoint
+                                                           FIXTURES_SETUP lbdem_damaged)
+lbdem_deck_test(lbdem_bad_restart_damaged ${restart_decks}/in.restart_fluid_2d failure PATTERNS
+  "restart_from .*damaged_checkpoint.h5: lbm::read_checkpoint: .*damaged_checkpoint.h5', dataset '/populations': checksum mismatch: the checkpoint is damaged"
+  VARS at 7500 extra "restart_from ${damaged}")
+set_tests_properties(lbdem_bad_restart_damaged PROPERTIES FIXTURES_REQUIRED lbdem_damaged)
 
 # A checkpoint of the same DEM step as lbdem_restart_1to1's restart file but
 # another LBM step (fluid only, adaptive: after the first LBM step of 50 DEM
