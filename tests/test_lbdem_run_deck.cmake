@@ -8,8 +8,9 @@
 #         [-DVARS=<name>;<value>;...] -P test_lbdem_run_deck.cmake
 #
 # success: exit status 0, no "ERROR" line, every pattern found.
-# failure: non-zero exit status, an "ERROR: Fix lb/mbb:" line, every pattern
-#          found (the message must say what is wrong).
+# failure: non-zero exit status, an "ERROR: Fix lb/mbb:" line ("ERROR on proc
+#          N: Fix lb/mbb:" when one rank stops the run), every pattern found
+#          (the message must say what is wrong).
 foreach(required LBDEM DECK DECKS EXPECT PATTERNS)
   if(NOT DEFINED ${required})
     message(FATAL_ERROR "test_lbdem_run_deck.cmake: -D${required}=... is required")
@@ -45,7 +46,7 @@ elseif(EXPECT STREQUAL "failure")
   if(status EQUAL 0)
     string(APPEND problems "\n  expected a non-zero exit status, got 0")
   endif()
-  if(NOT output MATCHES "ERROR: Fix lb/mbb:")
+  if(NOT output MATCHES "ERROR( on proc [0-9]+)?: Fix lb/mbb:")
     string(APPEND problems "\n  no 'ERROR: Fix lb/mbb:' line")
   endif()
 else()
