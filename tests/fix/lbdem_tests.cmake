@@ -311,3 +311,5 @@ include(${PROJECT_SOURCE_DIR}/tests/restart/lbdem_restart_tests.cmake)
 # correction it drifts by 1.2e-7 in that time).
 lbdem_deck_test(lbdem_mass_correction ${lbdem_decks}/in.mpi_dense_channel success PATTERNS
   "fluid mean density: [^\n]* relative change (-?[0-9.]+e-(1[0-9]|[2-9][0-9])|-?0)\n")
+
+include(${PROJECT_SOURCE_DIR}/tests/fix/lbdem_bad_input_tests.cmake)
