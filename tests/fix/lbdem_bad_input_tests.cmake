@@ -202,11 +202,7 @@ lbdem_deck_test(lbdem_bad_init_poiseuille_across ${bad_decks}/in.channel failure
   "init_flow poiseuille: the body force has a component across the walls" VARS args "${bad_base} tau 1.1 force 0 1 0 init_flow poiseuille")
 #: lbdem_bad_subcycle_auto_no_material | subcycle auto without particles or material | subcycle auto
 lbdem_deck_test(lbdem_bad_subcycle_auto_no_material ${bad_decks}/in.channel failure PATTERNS
-  "subcycle auto needs particles in the group, the material" VARS args "${bad_base} tau 1.1 subcycle auto" steps 1)
-#: lbdem_bad_lub_pairs_skin | lub_pairs with a neighbour skin short of the cut-off | lub_pairs, neighbor
-lbdem_deck_test(lbdem_bad_lub_pairs_skin ${bad_decks}/in.channel failure PATTERNS
-  "lub_pairs needs the neighbour skin \\(0.001 m\\) to reach the lubrication cut-off lub_cutoff dx = 0.002 m"
-  VARS args "${bad_base} tau 1.1 lub_pairs yes lub_cutoff 20" steps 1)
+  "subcycle auto needs particles in the group, their material" VARS args "${bad_base} tau 1.1 subcycle auto" steps 1)
 #: lbdem_bad_gravity_no_fix | the gravity keyword without a fix gravity | gravity, fix gravity
 lbdem_deck_test(lbdem_bad_gravity_no_fix ${bad_decks}/in.channel failure PATTERNS
   "gravity \\(0, -9.81, 0\\) m/s\\^2, but the deck has no fix gravity"
@@ -313,6 +309,10 @@ lbdem_deck_test(lbdem_bad_ghost_cutoff ${bad_decks}/in.disks failure PATTERNS
 #: lbdem_bad_warned_small_disk | a particle of fewer than 1.5 cells per radius | set diameter, dx
 lbdem_deck_test(lbdem_bad_warned_small_disk ${bad_decks}/in.disks success PATTERNS
   "WARNING: Fix lb/mbb: the smallest particle radius is 0.0001 m = 1 cells" VARS d 2e-4)
+#: lbdem_bad_accepted_lub_pairs_skin | lub_pairs with a neighbour skin short of the lubrication cut-off (the fix lists the pairs itself) | lub_pairs, neighbor
+lbdem_deck_test(lbdem_bad_accepted_lub_pairs_skin ${bad_decks}/in.channel success PATTERNS
+  "run done: 1 LBM steps" VARS args "${bad_base} tau 1.1 lub_pairs yes lub_cutoff 20" steps 1)
+#: lbdem_bad_restart_damaged | a checkpoint with 200 kB zeroed in its populations | restart_from
 #: lbdem_bad_accepted_pair_contact | two particles in contact, overlapping by under 1 % of a radius | create_atoms
 lbdem_deck_test(lbdem_bad_accepted_pair_contact ${bad_decks}/in.disks success PATTERNS
   "run done: 1 LBM steps" VARS disks 2 x2 1.598e-3)
