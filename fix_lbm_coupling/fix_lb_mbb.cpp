@@ -164,25 +164,12 @@ void FixLbMbb::build_lattice()
     if (walled && !options_.fluid_weight) {
       buoyancy_gravity_[a] = options_.gravity[a];
     } else if (walled) {
-      const double g_lattice = units_->force_density_to_lattice(options_.rho * options_.gravity[a]);
-      lattice_force_[a] += g_lattice;
-      // The weakly compressible fluid holds its weight by a density
-      // gradient: rho varies by 3 g L across the walled axis (lattice
-      // units, c_s^2 = 1/3). Beyond a few per cent the pressure is no
-      // longer incompressible, beyond one the density goes negative.
-      const double variation = 3.0 * std::abs(g_lattice) * geometry_.cells[std::size_t(a)];
-      if (variation > 0.1)
-        fail(format("gravity %g m/s^2 along the walled %c axis is %.3g lattice units: the fluid's hydrostatic "
-                    "density would vary by 3 g L = %.3g of rho_f across its %d cells (at most 0.1): use a "
-                    "shorter dt_LBM (smaller tau or dt) or a weaker gravity",
-                    options_.gravity[a], axis_name[a], g_lattice, variation, geometry_.cells[std::size_t(a)]));
-      if (variation > 0.01)
-        warning(format("gravity along the %c axis: the fluid's hydrostatic density varies by %.3g of rho_f "
-                       "across the box (compressibility error of that order)", axis_name[a], variation));
+      lattice_force_[a] += units_->force_density_to_lattice(options_.rho * options_.gravity[a]);
     } else {
       balanced_gravity_[a] = buoyancy_gravity_[a] = options_.gravity[a];
     }
   }
+  check_hydrostatic_density();
   if (geometry_.dimension == 2 && lattice_force_[2] != 0.0)
     fail(format("force has a z component (%g N/m^3) in a 2D (D2Q9) simulation", options_.force[2]));
 
@@ -196,6 +183,7 @@ void FixLbMbb::build_lattice()
     for (int a = 0; a < 3; ++a) face.velocity[a] = units_->velocity_to_lattice((*options_.wall_velocity[std::size_t(f)])[a]);
   }
 
+  check_boundary_speeds();
   // frame_velocity (lattice_frame.h): every wall slides at its own velocity
   // minus the frame's on the moving lattice.
   try {
@@ -246,6 +234,57 @@ void FixLbMbb::build_lattice()
   }
 }
 
+// A body force (the drive or the fluid's weight) along a walled axis is held
+// by a density gradient: the weakly compressible fluid's density varies by
+// 3 F L across the axis (lattice units, c_s^2 = 1/3). Beyond a few per cent
+// the pressure is no longer incompressible, beyond one the density goes
+// negative.
+void FixLbMbb::check_hydrostatic_density() const
+{
+  for (int a = 0; a < geometry_.dimension; ++a) {
+    if (geometry_.faces[2 * a].kind == lbm::FaceBoundary::Periodic || lattice_force_[a] == 0.0) continue;
+    const int cells = geometry_.cells[std::size_t(a)];
+    const double variation = 3.0 * std::abs(lattice_force_[a]) * cells;
+    const std::string what =
+        options_.gravity[a] != 0.0 && options_.fluid_weight
+            ? format("gravity %g m/s^2", options_.gravity[a])
+            : format("force %g %g %g N/m^3", options_.force[0], options_.force[1], options_.force[2]);
+    if (variation > 0.1)
+      fail(format("%s along the walled %c axis is %.3g lattice units: the fluid's hydrostatic density would "
+                  "vary by 3 F L = %.3g of rho_f across its %d cells (at most 0.1): drive along a periodic axis, "
+                  "use a shorter dt_LBM (smaller tau or dt) or a weaker force%s",
+                  what.c_str(), axis_name[a], lattice_force_[a], variation, cells,
+                  options_.gravity[a] != 0.0 ? " (or fluid_weight no)" : ""));
+    if (variation > 0.01)
+      warning(format("%s along the %c axis: the fluid's hydrostatic density varies by %.3g of rho_f across the "
+                     "box (compressibility error of that order)",
+                     what.c_str(), axis_name[a], variation));
+  }
+}
+
+// Walls and the lattice frame move at a speed the lattice must carry: on
+// the lattice their velocity enters the links like the fluid's.
+void FixLbMbb::check_boundary_speeds() const
+{
+  static const char *const names[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+  for (int f = 0; f < 6; ++f) {
+    if (!options_.wall_velocity[std::size_t(f)]) continue;
+    const std::array<double, 3> &u = *options_.wall_velocity[std::size_t(f)];
+    const double speed = units_->velocity_to_lattice(std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+    if (!(lbdem::lattice_mach(speed) <= options_.mach_limit))
+      fail(format("wall_velocity %s %g %g %g m/s is %.4g cells per LBM step on the lattice (Mach %.4g > "
+                  "mach_limit %g): a slower wall or a shorter dt_LBM (smaller tau or dt)",
+                  names[f], u[0], u[1], u[2], speed, lbdem::lattice_mach(speed), options_.mach_limit));
+  }
+  const std::array<double, 3> &U = options_.frame_velocity;
+  const double speed = units_->velocity_to_lattice(std::sqrt(U[0] * U[0] + U[1] * U[1] + U[2] * U[2]));
+  if (!(lbdem::lattice_mach(speed) <= options_.mach_limit))
+    fail(format("frame_velocity %g %g %g m/s is %.4g cells per LBM step on the lattice (Mach %.4g > mach_limit "
+                "%g): the fluid at rest in the deck's frame would move that fast on the lattice; a slower frame "
+                "or a shorter dt_LBM",
+                U[0], U[1], U[2], speed, lbdem::lattice_mach(speed), options_.mach_limit));
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixLbMbb::report_setup()
@@ -269,6 +308,13 @@ void FixLbMbb::report_setup()
                  units_->tau(), units_->nu(), units_->nu_lattice()));
   message(format("dt_LBM = %.10g s, subcycle %d -> the deck's timestep must be dt_LBM / %d = %.10g s",
                  units_->dt(), options_.subcycle, options_.subcycle, units_->dt() / options_.subcycle));
+  // The weakly compressible LBM is accurate well below Mach 1 and means
+  // nothing above it: a limit above 1 turns the check off (a deck may want
+  // that to see what a blow-up does), which is said.
+  if (options_.mach_limit > 1.0)
+    warning(format("mach_limit = %g is above 1: the Mach check is off (compressibility errors grow like Ma^2; "
+                   "the lattice cannot carry flow at Ma > 1)",
+                   options_.mach_limit));
   // Near tau = 1/2 the lattice viscosity vanishes: BGK's non-equilibrium
   // part hardly relaxes and the smallest disturbance grows.
   if (units_->tau() - 0.5 < kTauMarginWarning)
@@ -495,9 +541,10 @@ void FixLbMbb::fail_unstable(const lbm::StabilityError &e) const
   // larger tau slows the fluid); at a fixed SI force the lattice force is
   // G dt^2 / (rho dx), so a shorter dt_LBM is what helps.
   const std::string advice =
-      e.quantity == "mach" ? "; in the deck's terms: lower gradP/force, or lower tau or dx (a shorter "
-                             "dt_LBM), or raise mach_limit"
-                           : "";
+      e.quantity == "mach"
+          ? "; in the deck's terms: lower gradP/force, or lower tau or dx (a shorter dt_LBM), or raise mach_limit"
+          : "; in the deck's terms: the fluid blew up (a force, wall or particle too fast for the lattice, or tau "
+            "too near 1/2): a shorter dt_LBM (lower tau or dx), a weaker drive, or particles that start at rest";
   fail_here(format("%s [DEM step " BIGINT_FORMAT ", cell centre at (%g, %g, %g) m]%s", e.what(),
                    update->ntimestep, x, y, z, advice.c_str()));
 }

@@ -106,6 +106,8 @@ class FixLbMbb : public Fix {
   void parse_arguments(int narg, char **arg);
   lbdem::BoxDescription describe_box() const;
   void build_lattice();
+  void check_hydrostatic_density() const;
+  void check_boundary_speeds() const;
   void setup_particle_coupling();
   void report_setup();
   void report_expected_channel_flow();

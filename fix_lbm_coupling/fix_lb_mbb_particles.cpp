@@ -35,7 +35,9 @@ using lbdem::format;
 void FixLbMbb::setup_particle_coupling()
 {
   if (!atom->sphere_flag)
-    fail("needs atom_style sphere (particles with radius, angular velocity and torque)");
+    fail(format("needs atom_style sphere (particles with radius, angular velocity and torque), the deck has "
+                "atom_style %s",
+                atom->atom_style));
   lbm::CouplingOptions coupling;
   coupling.refill = options_.refill;
   coupling.exchange = options_.exchange;
@@ -102,6 +104,14 @@ void FixLbMbb::check_particles() const
       fail(format("a particle of diameter %g m does not fit between the walls %g m apart along %c",
                   2.0 * rmax, gap, "xyz"[w.axis]));
   }
+  for (int a = 0; a < geometry_.dimension; ++a) {
+    if (geometry_.faces[2 * a].kind != lbm::FaceBoundary::Periodic) continue;
+    const double length = box_.hi[a] - box_.lo[a];
+    if (2.0 * rmax >= length)
+      fail(format("a particle of diameter %g m is wider than the periodic box along %c (%g m): it would overlap "
+                  "its own image",
+                  2.0 * rmax, "xyz"[a], length));
+  }
   if (rmin < 1.5 * geometry_.dx)
     warning(format("the smallest particle radius is %g m = %.3g cells: fewer than 1.5 cells per radius "
                    "resolve neither its shape nor its drag",
@@ -136,22 +146,30 @@ void FixLbMbb::resolve_contact_time()
 {
   double velocity = options_.contact_velocity.value_or(units_->velocity_to_si(expected_u_max_lattice_));
   double t_c = 1e300;
-  if (velocity > 0.0)
-    for (int i = 0; i < atom->nlocal; ++i)
-      if (atom->mask[i] & groupbit) {
-        const std::optional<lbdem::HertzMaterial> m =
-            options_.contact_material ? options_.contact_material : lbdem::engine::deck_material(lmp, atom->type[i]);
-        if (!m) continue;
-        t_c = std::min(t_c, lbdem::hertz_contact_time(atom->rmass[i], atom->radius[i], m->youngs_modulus,
-                                                      m->poisson, velocity));
-      }
+  int missing[2] = {0, 0};  // group atoms, group atoms without a material
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) {
+      ++missing[0];
+      const std::optional<lbdem::HertzMaterial> m =
+          options_.contact_material ? options_.contact_material : lbdem::engine::deck_material(lmp, atom->type[i]);
+      if (!m) ++missing[1];
+      if (!m || !(velocity > 0.0)) continue;
+      t_c = std::min(t_c, lbdem::hertz_contact_time(atom->rmass[i], atom->radius[i], m->youngs_modulus,
+                                                    m->poisson, velocity));
+    }
   MPI_Allreduce(MPI_IN_PLACE, &t_c, 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(MPI_IN_PLACE, missing, 2, MPI_INT, MPI_SUM, world);
   if (t_c >= 1e300) {
     if (options_.adaptive && update->dt != cycle_timestep()) set_timestep(cycle_timestep());
-    if (options_.subcycle_auto)
-      fail(format("subcycle auto needs particles in the group, their material (%s) and an impact velocity "
-                  "(contact_velocity, or a planar channel whose U_max gives it)",
-                  lbdem::engine::material_hint()));
+    if (options_.subcycle_auto) {
+      const std::string why =
+          missing[0] == 0 ? format("group %s has no particles", group->names[igroup])
+          : missing[1] > 0 ? format("the particles' material is not known (%s)", lbdem::engine::material_hint())
+                           : std::string("there is no impact velocity (contact_velocity, or a planar channel "
+                                         "whose U_max gives it)");
+      fail(format("subcycle auto needs particles in the group, their material and an impact velocity: %s",
+                  why.c_str()));
+    }
     return;
   }
   if (options_.subcycle_auto) {
@@ -176,7 +194,8 @@ void FixLbMbb::resolve_contact_time()
 void FixLbMbb::set_subcycle(int lambda)
 {
   if (cycle_continues_ && cycle_done_ > 0)
-    warning(format("subcycle auto changes lambda from %d to %d %d DEM steps into a sub-cycle: a new one starts",
+    warning(format("subcycle auto changes lambda from %d to %d with %d DEM steps of the sub-cycle done: a new "
+                   "sub-cycle starts",
                    options_.subcycle, lambda, cycle_done_));
   cycle_continues_ = false;
   options_.subcycle = lambda;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "input_error.h"
+#include "text_format.h"
 #include "lbm/descriptors.h"
 
 namespace lbdem {
@@ -14,13 +15,16 @@ namespace {
 int wall_axis(const lbm::Config& cfg, int dim, InitialFlow kind) {
   const char* name = kind == InitialFlow::Couette ? "init_flow couette" : "init_flow poiseuille";
   int axis = -1;
+  std::string walled;  // the axes with walls on both faces, for the message
   for (int a = 0; a < dim; ++a) {
     const lbm::FaceBoundary &lo = cfg.faces[std::size_t(2 * a)], &hi = cfg.faces[std::size_t(2 * a + 1)];
     const bool walls = lo.kind != lbm::FaceBoundary::Periodic && hi.kind != lbm::FaceBoundary::Periodic;
     const bool moving = lo.kind == lbm::FaceBoundary::MovingWall || hi.kind == lbm::FaceBoundary::MovingWall;
+    if (walls) walled += std::string(walled.empty() ? "" : " and ") + "xyz"[a];
     if (!walls || (kind == InitialFlow::Couette && !moving)) continue;
     if (axis >= 0)
-      throw InputError(std::string(name) + ": more than one axis has walls on both faces; the profile is ambiguous");
+      throw InputError(std::string(name) + ": more than one axis has walls on both faces (" + walled +
+                       "); the profile is ambiguous");
     axis = a;
   }
   if (axis < 0)
@@ -45,7 +49,8 @@ int initialise_channel_profile(lbm::Lattice& lattice, InitialFlow kind) {
     F = cfg.body_force;
     if (F[std::size_t(axis)] != 0.0)
       throw InputError("init_flow poiseuille: the body force has a component across the walls (" +
-                       std::to_string(F[std::size_t(axis)]) + " lattice units along the wall axis)");
+                       format("%g", F[std::size_t(axis)]) + " lattice units along the wall axis " + "xyz"[axis] +
+                       "): drive along the channel only");
     F[std::size_t(axis)] = 0.0;
     double along = 0.0;
     for (int b = 0; b < 3; ++b) along += std::abs(F[std::size_t(b)]);

@@ -79,6 +79,7 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
   LbMbbOptions o;
   std::set<std::string> seen;
   bool magic_given = false;
+  double gradP_value = 0.0;
 
   std::size_t i = 0;
   while (i < words.size()) {
@@ -91,7 +92,8 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
     else if (!known(key))
       fail("unknown keyword " + quoted(key) + " (keywords: " + keyword_list() + ")");
     if (!seen.insert(key).second && key != "wall_velocity")
-      fail("keyword " + quoted(key) + " is given twice");
+      fail("keyword " + quoted(key) + " is given twice (" + key + " " +
+           (i + 1 < words.size() ? words[i + 1] : std::string("...")) + " repeats an earlier one)");
     if (words.size() - i - 1 < std::size_t(count)) {
       std::ostringstream m;
       m << "keyword " << quoted(key) << " needs " << count << (count == 1 ? " value" : " values")
@@ -112,7 +114,8 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
       o.tau = tau;
     } else if (key == "gradP") {
       o.drive = LbMbbOptions::Drive::PressureGradient;
-      o.force = {parse_number(key, v), 0.0, 0.0};
+      gradP_value = parse_number(key, v);
+      if (!seen.count("force")) o.force = {gradP_value, 0.0, 0.0};
     } else if (key == "force") {
       o.drive = LbMbbOptions::Drive::ForceDensity;
       for (int a = 0; a < 3; ++a) o.force[a] = parse_number(key, words[i + 1 + a]);
@@ -131,7 +134,7 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
       o.subcycle_auto = true;
     } else if (key == "subcycle") {
       const long n = parse_integer(key, v);
-      if (n < 1 || n > 1000000) fail("subcycle = " + v + " must be an integer >= 1 (DEM steps per LBM step)");
+      if (n < 1 || n > 1000000) fail("subcycle = " + v + " must be an integer from 1 to 1000000 (DEM steps per LBM step)");
       o.subcycle = int(n);
     } else if (key == "mach_limit") {
       o.mach_limit = positive(key, v, "(lattice Mach number |u|/c_s)");
@@ -187,7 +190,7 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
       o.fluid_weight = yes_no(key, v);
     } else if (key == "contact_steps") {
       const long n = parse_integer(key, v);
-      if (n < 1 || n > 100000) fail("contact_steps = " + v + " must be an integer >= 1 (DEM steps per Hertz contact)");
+      if (n < 1 || n > 100000) fail("contact_steps = " + v + " must be an integer from 1 to 100000 (DEM steps per Hertz contact)");
       o.contact_steps = int(n);
     } else if (key == "contact_velocity") {
       o.contact_velocity = positive(key, v, "[m/s] (impact velocity of the Hertz contact time)");
@@ -228,7 +231,7 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
       o.mass_correction = n;
     } else if (key == "threads") {
       const long n = parse_integer(key, v);
-      if (n < 0 || n > 4096) fail("threads = " + v + " must be >= 0 (0: the OpenMP default)");
+      if (n < 0 || n > 4096) fail("threads = " + v + " must be between 0 and 4096 (0: the OpenMP default)");
       o.threads = int(n);
     }
     i += 1 + count;
@@ -241,7 +244,9 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
          number_text(*o.dt) + ")");
   if (!o.tau && !o.dt) fail("missing keyword 'tau' or 'dt' (the LBM time step follows from either)");
   if (seen.count("gradP") && seen.count("force"))
-    fail("give either gradP or force, not both");
+    fail("give either gradP or force, not both (got gradP " + number_text(gradP_value) + " and force " +
+         number_text(o.force[0]) + " " + number_text(o.force[1]) + " " + number_text(o.force[2]) + ")");
+
   if (o.lub_min_gap >= o.lub_cutoff)
     fail("lub_min_gap = " + number_text(o.lub_min_gap) + " must be below lub_cutoff = " +
          number_text(o.lub_cutoff));

@@ -40,7 +40,15 @@ UnitConverter UnitConverter::from_dt(double dx, double rho_f, double nu, double 
   require_positive("rho_f", rho_f);
   require_positive("nu", nu);
   require_positive("dt", dt);
-  return UnitConverter(dx, rho_f, nu, dt, tau_from_dt(dx, nu, dt));
+  // tau - 1/2 = 3 nu dt / dx^2 vanishes in double precision for a tiny dt.
+  const double tau = tau_from_dt(dx, nu, dt);
+  if (!(tau > 0.5)) {
+    std::ostringstream m;
+    m << "dt = " << dt << " s gives tau = 1/2 + " << 3.0 * nu * dt / (dx * dx)
+      << ", which is 1/2 in double precision (no viscosity left): use a longer dt";
+    throw std::invalid_argument(m.str());
+  }
+  return UnitConverter(dx, rho_f, nu, dt, tau);
 }
 
 }  // namespace lbdem

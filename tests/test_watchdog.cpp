@@ -5,11 +5,14 @@
 //    after step 289 for g = 1e-3; with a check every step the watchdog must
 //    report step 289, with a check every 10 steps step 290.
 //  - A single cell set to |u| / c_s = 0.69: an immediate check names it.
+//  - A single cell of density -0.5 (at rest, so below the Mach limit): the
+//    check reports the density, and names the cell.
 //  - A shear wave at tau = 0.5001 with U = 0.3 blows up: the watchdog stops it
 //    before any NaN reaches the fields.
 //  - A stable Poiseuille channel runs 20000 steps without a report.
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "check.h"
 #include "lbm/lattice.h"
@@ -52,6 +55,25 @@ int main() {
       y = e.y;
     }
     check_true("watchdog names the offending cell (13, 7)", x == 13 && y == 7);
+  }
+
+  {  // a density at or below zero
+    lbm::Config cfg;
+    cfg.nx = 20;
+    cfg.ny = 10;
+    auto lat = lbm::make_lattice(cfg);
+    lat->set_equilibrium(4, 3, 0, -0.5, {0.0, 0.0, 0.0});
+    std::string quantity;
+    int x = -1, y = -1;
+    try {
+      lat->check_stability();
+    } catch (const lbm::StabilityError& e) {
+      std::printf("  watchdog: %s\n", e.what());
+      quantity = e.quantity;
+      x = e.x;
+      y = e.y;
+    }
+    check_true("watchdog reports the density of cell (4, 3)", quantity == "density" && x == 4 && y == 3);
   }
 
   {  // a real blow-up

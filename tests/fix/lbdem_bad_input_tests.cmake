@@ -16,6 +16,12 @@ get_directory_property(lbdem_tests_before TESTS)
 set(bad_decks ${lbdem_decks}/bad)
 set(bad_work ${CMAKE_CURRENT_BINARY_DIR}/lbdem_tests)
 set(bad_base "dx 1e-4 rho 1000 nu 1e-6")  # the keywords every fix line needs (but tau or dt)
+# Every test below has a LAMMPS twin (lbdem_lammps_bad_*, the same deck and
+# message) but these, whose input is LIGGGHTS' own or which read files a
+# LIGGGHTS run wrote.
+set(LBDEM_TWIN_ALL ON)
+set(LBDEM_LIGGGHTS_ONLY
+  lbdem_bad_restart_layout lbdem_bad_make_layout2_restart lbdem_bad_warned_restart_without_checkpoint)
 
 # lbdem_bad_mpi_deck_test(<name> <ranks> <deck> failure PATTERNS <regex>... [VARS <name> <value>...]):
 # lbdem_deck_test() on <ranks> MPI ranks.
@@ -91,7 +97,7 @@ lbdem_deck_test(lbdem_bad_opt_force_two_values ${bad_decks}/in.channel failure P
   "keyword 'force' needs 3 values, got 2" VARS args "${bad_base} tau 1.1 force 1 2")
 #: lbdem_bad_opt_given_twice | a keyword given twice | tau
 lbdem_deck_test(lbdem_bad_opt_given_twice ${bad_decks}/in.channel failure PATTERNS
-  "keyword 'tau' is given twice" VARS args "${bad_base} tau 1.1 tau 1.2")
+  "keyword 'tau' is given twice \\(tau 1.2 repeats an earlier one\\)" VARS args "${bad_base} tau 1.1 tau 1.2")
 #: lbdem_bad_opt_dx_missing | no lattice spacing | dx
 lbdem_deck_test(lbdem_bad_opt_dx_missing ${bad_decks}/in.channel failure PATTERNS
   "missing keyword 'dx'" VARS args "rho 1000 nu 1e-6 tau 1.1")
@@ -124,10 +130,10 @@ lbdem_deck_test(lbdem_bad_opt_magic_without_trt ${bad_decks}/in.channel failure 
   "keyword 'magic' \\(= 0.2\\) is a TRT parameter: it needs 'collision trt'" VARS args "${bad_base} tau 1.1 magic 0.2")
 #: lbdem_bad_opt_subcycle_zero | a sub-cycle of zero DEM steps | subcycle
 lbdem_deck_test(lbdem_bad_opt_subcycle_zero ${bad_decks}/in.channel failure PATTERNS
-  "subcycle = 0 must be an integer >= 1" VARS args "${bad_base} tau 1.1 subcycle 0")
+  "subcycle = 0 must be an integer from 1 to 1000000" VARS args "${bad_base} tau 1.1 subcycle 0")
 #: lbdem_bad_opt_contact_steps_zero | zero DEM steps per contact | contact_steps
 lbdem_deck_test(lbdem_bad_opt_contact_steps_zero ${bad_decks}/in.channel failure PATTERNS
-  "contact_steps = 0 must be an integer >= 1" VARS args "${bad_base} tau 1.1 contact_steps 0")
+  "contact_steps = 0 must be an integer from 1 to 100000" VARS args "${bad_base} tau 1.1 contact_steps 0")
 #: lbdem_bad_opt_thermo_negative | a negative progress interval | thermo
 lbdem_deck_test(lbdem_bad_opt_thermo_negative ${bad_decks}/in.channel failure PATTERNS
   "thermo = -1 must be >= 0" VARS args "${bad_base} tau 1.1 thermo -1")
@@ -142,7 +148,7 @@ lbdem_deck_test(lbdem_bad_opt_mass_correction_negative ${bad_decks}/in.channel f
   "mass_correction = -1 must be >= 0" VARS args "${bad_base} tau 1.1 mass_correction -1")
 #: lbdem_bad_opt_threads_negative | a negative thread count | threads
 lbdem_deck_test(lbdem_bad_opt_threads_negative ${bad_decks}/in.channel failure PATTERNS
-  "threads = -1 must be >= 0" VARS args "${bad_base} tau 1.1 threads -1")
+  "threads = -1 must be between 0 and 4096" VARS args "${bad_base} tau 1.1 threads -1")
 #: lbdem_bad_opt_threads_too_many | more than 4096 threads | threads
 lbdem_deck_test(lbdem_bad_opt_threads_too_many ${bad_decks}/in.channel failure PATTERNS
   "threads = 5000 must be" VARS args "${bad_base} tau 1.1 threads 5000")
@@ -181,7 +187,7 @@ lbdem_deck_test(lbdem_bad_opt_wall_normal ${bad_decks}/in.channel failure PATTER
   "wall_velocity ylo has a component normal to the wall \\(1 m/s\\): walls may only slide" VARS args "${bad_base} tau 1.1 wall_velocity ylo 0 1 0")
 #: lbdem_bad_opt_gradP_and_force | both gradP and force | gradP, force
 lbdem_deck_test(lbdem_bad_opt_gradP_and_force ${bad_decks}/in.channel failure PATTERNS
-  "give either gradP or force, not both" VARS args "${bad_base} tau 1.1 gradP 1 force 1 0 0")
+  "give either gradP or force, not both \\(got gradP 1 and force 1 0 0\\)" VARS args "${bad_base} tau 1.1 gradP 1 force 1 0 0")
 #: lbdem_bad_opt_lub_gap_above_cutoff | a smallest lubrication gap above the cut-off | lub_min_gap, lub_cutoff
 lbdem_deck_test(lbdem_bad_opt_lub_gap_above_cutoff ${bad_decks}/in.channel failure PATTERNS
   "lub_min_gap = 2 must be below lub_cutoff = 1" VARS args "${bad_base} tau 1.1 lub_min_gap 2")
@@ -202,7 +208,7 @@ lbdem_deck_test(lbdem_bad_init_poiseuille_across ${bad_decks}/in.channel failure
   "init_flow poiseuille: the body force has a component across the walls" VARS args "${bad_base} tau 1.1 force 0 1 0 init_flow poiseuille")
 #: lbdem_bad_subcycle_auto_no_material | subcycle auto without particles or material | subcycle auto
 lbdem_deck_test(lbdem_bad_subcycle_auto_no_material ${bad_decks}/in.channel failure PATTERNS
-  "subcycle auto needs particles in the group, their material" VARS args "${bad_base} tau 1.1 subcycle auto" steps 1)
+  "subcycle auto needs particles in the group, their material and an impact velocity: group all has no particles" VARS args "${bad_base} tau 1.1 subcycle auto" steps 1)
 #: lbdem_bad_gravity_no_fix | the gravity keyword without a fix gravity | gravity, fix gravity
 lbdem_deck_test(lbdem_bad_gravity_no_fix ${bad_decks}/in.channel failure PATTERNS
   "gravity \\(0, -9.81, 0\\) m/s\\^2, but the deck has no fix gravity"
@@ -223,28 +229,31 @@ lbdem_deck_test(lbdem_bad_fields_write ${bad_decks}/in.channel failure PATTERNS
 lbdem_deck_test(lbdem_bad_checkpoint_write ${bad_decks}/in.channel failure PATTERNS
   "writing the checkpoint at LBM step 1 failed: .*no_such_folder/cp.h5"
   VARS args "${bad_base} tau 1.1 checkpoint 1 checkpoint_file no_such_folder/cp.h5" steps 2)
-#: lbdem_bad_dt_tiny | an LBM time step so short that tau rounds to 1/2 | dt | not by name
+#: lbdem_bad_dt_tiny | an LBM time step so short that tau rounds to 1/2 | dt
 lbdem_deck_test(lbdem_bad_dt_tiny ${bad_decks}/in.channel failure PATTERNS
-  "cannot build the lattice: lbm::make_lattice: tau = 0.5 must be > 1/2" VARS args "${bad_base} dt 1e-20")
-#: lbdem_bad_wall_too_fast | a wall faster than mach_limit on the lattice | wall_velocity | not by name
+  "dt = 1e-20 s gives tau = 1/2 \\+ 3e-18, which is 1/2 in double precision" VARS args "${bad_base} dt 1e-20")
+#: lbdem_bad_wall_too_fast | a wall faster than mach_limit on the lattice | wall_velocity
 lbdem_deck_test(lbdem_bad_wall_too_fast ${bad_decks}/in.channel failure PATTERNS
-  "LBM unstable at step 1, cell \\(0, 0, 0\\): Mach number \\|u\\|/c_s = 1154.7 exceeds the limit 0.5"
+  "wall_velocity ylo 100 0 0 m/s is 2000 cells per LBM step on the lattice \\(Mach 3464 > mach_limit 0.5\\)"
   VARS args "${bad_base} tau 1.1 wall_velocity ylo 100 0 0 thermo 0" steps 1)
-#: lbdem_bad_frame_too_fast | a lattice frame faster than mach_limit on the lattice | frame_velocity | not by name
+#: lbdem_bad_frame_too_fast | a lattice frame faster than mach_limit on the lattice | frame_velocity
 lbdem_deck_test(lbdem_bad_frame_too_fast ${bad_decks}/in.channel failure PATTERNS
-  "LBM unstable at step 1, cell \\(0, 0, 0\\): Mach number \\|u\\|/c_s = 3464.1 exceeds the limit 0.5"
+  "frame_velocity 100 0 0 m/s is 2000 cells per LBM step on the lattice \\(Mach 3464 > mach_limit 0.5\\)"
   VARS args "${bad_base} tau 1.1 frame_velocity 100 0 0 exchange galilean thermo 0" steps 1)
-#: lbdem_bad_density_negative | a blow-up: a cell's density at or below zero | force, mach_limit (watchdog)
-lbdem_deck_test(lbdem_bad_density_negative ${bad_decks}/in.channel failure PATTERNS
-  "LBM unstable at step 1, cell \\(0, 20, 0\\): density -39 <= 0 \\[DEM step 1, cell centre at \\(5e-05, 0.00205, 0\\) m\\]"
-  VARS args "${bad_base} tau 1.1 force 0 -1e6 0 mach_limit 1e6 thermo 0" steps 1)
+#: lbdem_bad_force_walled_hydrostatic | a body force across the walls that the fluid's density cannot hold | force
+lbdem_deck_test(lbdem_bad_force_walled_hydrostatic ${bad_decks}/in.channel failure PATTERNS
+  "force 0 -400 0 N/m\\^3 along the walled y axis is -0.016 lattice units: the fluid's hydrostatic density would vary by 3 F L = 1.01 of rho_f across its 21 cells"
+  VARS args "${bad_base} tau 1.1 force 0 -400 0" steps 1)
+#: lbdem_bad_warned_mach_limit_above_1 | a Mach limit above 1 (the Mach check is off) | mach_limit
+lbdem_deck_test(lbdem_bad_warned_mach_limit_above_1 ${bad_decks}/in.channel success PATTERNS
+  "WARNING: Fix lb/mbb: mach_limit = 100 is above 1" VARS args "${bad_base} tau 1.1 mach_limit 100")
 #: lbdem_bad_not_finite | a blow-up: a cell's density or velocity not finite | force, mach_limit (watchdog)
 lbdem_deck_test(lbdem_bad_not_finite ${bad_decks}/in.channel failure PATTERNS
   "LBM unstable at step 1, cell \\(0, 0, 0\\): density or velocity is not finite \\(-?(inf|nan)\\)"
   VARS args "${bad_base} tau 1.1 force 1e300 0 0 mach_limit 1e6 thermo 0" steps 1)
 #: lbdem_bad_warned_hydrostatic | fluid weight whose hydrostatic density varies by more than 0.01 | gravity
 lbdem_deck_test(lbdem_bad_warned_hydrostatic ${bad_decks}/in.channel success PATTERNS
-  "WARNING: Fix lb/mbb: gravity along the y axis: the fluid's hydrostatic density varies by 0.063 of rho_f"
+  "WARNING: Fix lb/mbb: gravity -0.025 m/s\\^2 along the y axis: the fluid's hydrostatic density varies by 0.063 of rho_f"
   VARS args "${bad_base} tau 1.1 gravity 0 -0.025 0")
 #: lbdem_bad_warned_frame_standard | a moving lattice frame with the standard exchange | frame_velocity, exchange
 lbdem_deck_test(lbdem_bad_warned_frame_standard ${bad_decks}/in.channel success PATTERNS
@@ -261,7 +270,7 @@ lbdem_deck_test(lbdem_bad_units ${bad_decks}/in.box failure PATTERNS
   "needs 'units si' \\(its keywords are SI\\), the deck has units cgs" VARS units cgs)
 #: lbdem_bad_atom_style | an atom style without radius and rotation | atom_style
 lbdem_deck_test(lbdem_bad_atom_style ${bad_decks}/in.box failure PATTERNS
-  "needs atom_style sphere" VARS atom_style atomic)
+  "needs atom_style sphere \\(particles with radius, angular velocity and torque\\), the deck has atom_style atomic" VARS atom_style atomic)
 #: lbdem_bad_shrink_wrapped | a shrink-wrapped box face | boundary
 lbdem_deck_test(lbdem_bad_shrink_wrapped ${bad_decks}/in.box failure PATTERNS
   "the upper y face of the box is shrink-wrapped \\(boundary s or m\\)" VARS boundary "p fs p")
@@ -285,7 +294,7 @@ lbdem_deck_test(lbdem_bad_init_poiseuille_no_walls ${bad_decks}/in.box failure P
   "init_flow poiseuille needs one axis with walls on both faces" VARS boundary "p p p" args "${bad_base} tau 1.1 gradP 1 init_flow poiseuille")
 #: lbdem_bad_init_poiseuille_two_wall_axes | init_flow poiseuille with walls on two axes | init_flow, boundary
 lbdem_deck_test(lbdem_bad_init_poiseuille_two_wall_axes ${bad_decks}/in.box failure PATTERNS
-  "init_flow poiseuille: more than one axis has walls on both faces"
+  "init_flow poiseuille: more than one axis has walls on both faces \\(x and y\\)"
   VARS boundary "f f p" region "block 0 4e-4 0 4e-4 -1e-3 1e-3" args "${bad_base} tau 1.1 gradP 1 init_flow poiseuille")
 #: lbdem_bad_warned_all_periodic | a body force in a fully periodic box | gradP / force, boundary
 lbdem_deck_test(lbdem_bad_warned_all_periodic ${bad_decks}/in.box success PATTERNS
@@ -306,6 +315,10 @@ lbdem_bad_mpi_deck_test(lbdem_bad_rank_without_cells 2 ${bad_decks}/in.box failu
 lbdem_deck_test(lbdem_bad_ghost_cutoff ${bad_decks}/in.disks failure PATTERNS
   "the ghost-atom cut-off along x is 0.001 m, but images of particles are needed within radius \\+ 1.5 dx = 0.0011 m"
   VARS d 1.9e-3)
+#: lbdem_bad_particle_wider_than_box | a particle wider than the periodic box, overlapping its own image | create_atoms, boundary p
+lbdem_deck_test(lbdem_bad_particle_wider_than_box ${bad_decks}/in.disks failure PATTERNS
+  "a particle of diameter 0.0006 m is wider than the periodic box along x \\(0.0004 m\\): it would overlap its own image"
+  VARS lx 4e-4 x1 2e-4)
 #: lbdem_bad_warned_small_disk | a particle of fewer than 1.5 cells per radius | set diameter, dx
 lbdem_deck_test(lbdem_bad_warned_small_disk ${bad_decks}/in.disks success PATTERNS
   "WARNING: Fix lb/mbb: the smallest particle radius is 0.0001 m = 1 cells" VARS d 2e-4)
@@ -321,7 +334,7 @@ lbdem_deck_test(lbdem_bad_accepted_wall_contact ${bad_decks}/in.disks success PA
   "run done: 1 LBM steps" VARS y1 2.99e-4)
 #: lbdem_bad_warned_subcycle_change | subcycle auto changing lambda part-way into a sub-cycle | subcycle auto
 lbdem_deck_test(lbdem_bad_warned_subcycle_change ${bad_decks}/in.subcycle_change success PATTERNS
-  "WARNING: Fix lb/mbb: subcycle auto changes lambda from 1195 to 76 17 DEM steps into a sub-cycle")
+  "WARNING: Fix lb/mbb: subcycle auto changes lambda from 1195 to 76 with 17 DEM steps of the sub-cycle done")
 
 # (e) Restart files (lbdem_restart_1to1's, written at LBM step 150).
 set(restart_bin ${bad_work}/lbdem_restart_1to1/restart.bin)
@@ -344,6 +357,8 @@ set_tests_properties(lbdem_bad_make_layout2_restart PROPERTIES FIXTURES_REQUIRED
                                                                FIXTURES_SETUP lbdem_layout2_restart)
 set_tests_properties(lbdem_bad_warned_restart_without_checkpoint PROPERTIES FIXTURES_REQUIRED lbdem_checkpoint)
 set_tests_properties(lbdem_bad_restart_layout PROPERTIES FIXTURES_REQUIRED lbdem_layout2_restart)
+
+set(LBDEM_TWIN_ALL OFF)
 
 # The table in tests/README.md against these files.
 add_test(NAME lbdem_bad_input_table

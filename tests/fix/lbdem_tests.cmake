@@ -54,11 +54,14 @@ set(LBDEM_LAMMPS_TWINS
   lbdem_mpi_poiseuille_2d_x lbdem_mpi_channel_2d_xy lbdem_mpi_dense_channel_x lbdem_mpi_dense_channel_xy
   lbdem_mpi_box_3d_xz lbdem_restart_1to1 lbdem_restart_2to1 lbdem_restart_inside_cycle)
 
+# With LBDEM_TWIN_ALL set, every test declared gets its twin but those in
+# LBDEM_LIGGGHTS_ONLY.
 # Declares the LAMMPS twin of test <name> (see LBDEM_LAMMPS_TWINS) by calling
 # <function> again with ENGINE lammps (a function, not a macro: a macro
 # would evaluate the patterns' backslashes once more).
 function(lbdem_declare_lammps_twin function name)
-  if(NOT arg_ENGINE AND TARGET lbdem_lammps AND "${name}" IN_LIST LBDEM_LAMMPS_TWINS)
+  if(NOT arg_ENGINE AND TARGET lbdem_lammps AND NOT "${name}" IN_LIST LBDEM_LIGGGHTS_ONLY
+     AND ("${name}" IN_LIST LBDEM_LAMMPS_TWINS OR LBDEM_TWIN_ALL))
     string(REGEX REPLACE "^lbdem_" "lbdem_lammps_" twin "${name}")
     cmake_language(CALL ${function} ${twin} ${ARGN} ENGINE lammps)
   endif()
@@ -150,7 +153,7 @@ lbdem_deck_test(lbdem_init_poiseuille ${lbdem_decks}/in.init_poiseuille success 
   "init_flow poiseuille: the fluid starts with the steady channel profile between the y walls"
   "init_flow poiseuille check: PASS")
 lbdem_deck_test(lbdem_bad_gravity ${lbdem_decks}/in.bad_gravity failure PATTERNS
-  "gravity -9.81 m/s\\^2 along the walled y axis is -0.392 lattice units: the fluid's hydrostatic density would vary by 3 g L = 24.7 of rho_f across its 21 cells \\(at most 0.1\\)")
+  "gravity -9.81 m/s\\^2 along the walled y axis is -0.392 lattice units: the fluid's hydrostatic density would vary by 3 F L = 24.7 of rho_f across its 21 cells \\(at most 0.1\\)")
 lbdem_deck_test(lbdem_bad_overlap_wall ${lbdem_decks}/in.bad_overlap_wall failure PATTERNS
   "atom 1 \\(radius 0.0003 m\\) at \\(0.0002, 0.0001, 0\\) m overlaps the wall at y = 0 m by 0.0002 m")
 lbdem_deck_test(lbdem_bad_pair_overlap ${lbdem_decks}/in.bad_pair_overlap failure PATTERNS
