@@ -331,6 +331,16 @@ double ParticleCoupling::crossing(const Particle& p, const std::array<double, 3>
   return q > 0.0 && q <= 1.0 ? q : 0.5;
 }
 
+// How many whole cells lie between the cell and the block's nearest face
+// (0 for a cell on the face, capped at 2): its neighbours up to that many
+// steps away are interior cells.
+int ParticleCoupling::cell_depth(int x, int y, int z) const {
+  const int n[3] = {grid_.nx, grid_.ny, grid_.nz}, at[3] = {x, y, z};
+  int depth = 2;
+  for (int a = 0; a < dim_; ++a) depth = std::min({depth, at[a], n[a] - 1 - at[a]});
+  return depth;
+}
+
 void ParticleCoupling::build_links(const std::vector<Particle>& particles) {
   links_.clear();
   link_owner_.clear();
@@ -368,9 +378,14 @@ void ParticleCoupling::build_links(const std::vector<Particle>& particles) {
           double d2 = dx * dx + dy * dy;
           if (dim_ == 3) d2 += dz * dz;
           if (d2 < deep * deep) continue;
+          // In a box that is not clear, most cells still are: one and two
+          // cells from every face, all their neighbours (and the cells
+          // behind those) are interior, so only the outer two layers pay
+          // for a check per direction.
+          const int layers = clear ? 2 : cell_depth(x, y, z);
           for (int i = 1; i < Q; ++i) {
             const std::array<int, 3>& ci = c_[std::size_t(i)];
-            if (!clear && !grid_.interior(x - ci[0], y - ci[1], z - ci[2])) continue;
+            if (layers < 1 && !grid_.interior(x - ci[0], y - ci[1], z - ci[2])) continue;
             const std::int64_t f = s - offset_[std::size_t(i)];
             if (flags[f] != CellFlag::Fluid) continue;
             const int fx = x - ci[0], fy = y - ci[1], fz = z - ci[2];
@@ -393,7 +408,7 @@ void ParticleCoupling::build_links(const std::vector<Particle>& particles) {
               // finds the population there in the ghost layer (link_passes.h),
               // so rank grids and periodic faces interpolate like the interior.
               const std::int64_t behind = f - offset_[std::size_t(i)];
-              const bool fluid = clear || grid_.interior(fx - ci[0], fy - ci[1], fz - ci[2])
+              const bool fluid = layers >= 2 || grid_.interior(fx - ci[0], fy - ci[1], fz - ci[2])
                                      ? flags[behind] == CellFlag::Fluid
                                      : mirrored_fluid(behind);
               if (fluid) link.behind = behind;

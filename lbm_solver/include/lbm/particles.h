@@ -161,6 +161,7 @@ class ParticleCoupling {
   void cover_cells(const std::vector<Particle>& particles);
   void cover_trapped_cells(const std::vector<Particle>& particles);
   bool wall_near(CellBox box, int margin) const;
+  int cell_depth(int x, int y, int z) const;
   void apply_transitions(const std::vector<Particle>& particles);
   void mirror_neighbour_state(bool needed);
   void refill(std::int64_t cell, int k);  // k = -1: the particle is gone
