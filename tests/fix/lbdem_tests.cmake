@@ -7,6 +7,7 @@
 #   wall_lubrication, implicit_lubrication   the lubrication law and its
 #                    implicit integration (stable at any DEM step)
 #   adaptive_contact_check   the adaptive sub-cycle's contact test
+#   lubrication_pair_list    the fix's own list of lubrication pairs
 #   lbdem_*          decks run through lbdem: a pure-fluid channel, `clear`,
 #                    and bad input that must fail with a message naming it
 
@@ -24,6 +25,7 @@ lbdem_core_test(lbdem_options)
 lbdem_core_test(wall_lubrication)
 lbdem_core_test(implicit_lubrication)
 lbdem_core_test(adaptive_contact_check)
+lbdem_core_test(lubrication_pair_list)
 
 add_executable(test_random_packing ${lbdem_tests_dir}/test_random_packing.cpp)
 target_link_libraries(test_random_packing PRIVATE lbdem_packing)
@@ -366,6 +368,24 @@ lbdem_mpi_test(lbdem_mpi_box_3d_xz ${lbdem_decks}/in.mpi_box_3d 2 1 2)
 # across unresolved gaps; without it they are pulled together and blow up).
 lbdem_deck_test(lbdem_disks_pass_in_shear ${lbdem_decks}/in.disks_pass_in_shear success PATTERNS
   "disks pass in shear: PASS")
+
+# Pair lubrication through the fix (lub_pairs, the fix's own pair list,
+# integrated implicitly): it resists the approach of the two passing disks,
+# so their closest gap is larger with it than without (1.14 against 0.98
+# cells); under both engines.
+function(lbdem_lub_pairs_test name engine)
+  lbdem_engine_executable(executable "${engine}")
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DLBDEM=${executable} -DDECK=${lbdem_decks}/in.disks_pass_in_shear
+      -DDECKS=${lbdem_decks} "-DREGEX=the gap fell to ([0-9.eE+-]+) cells"
+      "-DVARS_A=extra\;lub_pairs no lub_cutoff 2" "-DVARS_B=extra\;lub_pairs yes lub_cutoff 2"
+      -P ${lbdem_tests_dir}/test_lbdem_more_than.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS lbdem)
+endfunction()
+lbdem_lub_pairs_test(lbdem_lub_pairs_keep_disks_apart liggghts)
+if(TARGET lbdem_lammps)
+  lbdem_lub_pairs_test(lbdem_lammps_lub_pairs_keep_disks_apart lammps)
+endif()
 
 # Restarts (write_restart / read_restart with the fluid checkpoint).
 include(${PROJECT_SOURCE_DIR}/tests/restart/lbdem_restart_tests.cmake)
