@@ -15,16 +15,23 @@ namespace {
 // Every keyword the parser knows, in the order of the doc page's table.
 const char* const keywords[] = {
     "dx", "rho", "nu", "tau", "dt", "gradP", "force", "lattice", "collision", "magic", "subcycle",
-    "contact_steps", "adaptive", "contact_velocity", "contact_material", "mach_limit", "thermo", "refill", "exchange",
-    "particle_boundary", "force_average", "lubrication", "lub_cutoff", "lub_min_gap", "lub_pairs", "threads",
-    "mass_correction", "gravity", "fluid_weight", "frame_velocity", "wall_velocity", "init_flow",
-    "gauge_pressure", "fields", "fields_dir", "fields_units", "checkpoint", "checkpoint_file", "restart_from"};
+    "contact_steps", "contact_velocity", "contact_material", "adaptive", "mach_limit", "thermo", "refill",
+    "exchange", "particle_boundary", "force_average", "lubrication", "lub_cutoff", "lub_min_gap", "lub_pairs",
+    "gravity", "fluid_weight", "wall_velocity", "frame_velocity", "init_flow", "gauge_pressure", "fields",
+    "fields_dir", "fields_units", "threads", "mass_correction", "checkpoint", "checkpoint_file",
+    "restart_from"};
 
 bool known(const std::string& key) {
   for (const char* k : keywords)
     if (key == k) return true;
   return false;
 }
+
+}  // namespace
+
+std::vector<std::string> lb_mbb_keywords() { return {std::begin(keywords), std::end(keywords)}; }
+
+namespace {
 
 std::string keyword_list() {
   std::string list;

@@ -144,6 +144,10 @@ struct LbMbbOptions {
   std::optional<std::string> restart_from;
 };
 
+// Every keyword the parser accepts, in the order of the doc page's table
+// (fix_lbm_coupling/doc/fix_lb_mbb.md; test lb_mbb_doc_keywords).
+std::vector<std::string> lb_mbb_keywords();
+
 // Parses the words after "lb/mbb". Throws InputError.
 LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words);
 

@@ -8,6 +8,7 @@
 #                    implicit integration (stable at any DEM step)
 #   adaptive_contact_check   the adaptive sub-cycle's contact test
 #   lubrication_pair_list    the fix's own list of lubrication pairs
+#   lb_mbb_doc_keywords      the doc page's keyword table is the parser's list
 #   lbdem_*          decks run through lbdem: a pure-fluid channel, `clear`,
 #                    and bad input that must fail with a message naming it
 
@@ -26,6 +27,9 @@ lbdem_core_test(wall_lubrication)
 lbdem_core_test(implicit_lubrication)
 lbdem_core_test(adaptive_contact_check)
 lbdem_core_test(lubrication_pair_list)
+lbdem_core_test(lb_mbb_doc_keywords)
+target_compile_definitions(test_lb_mbb_doc_keywords PRIVATE
+  LBDEM_DOC_PAGE="${PROJECT_SOURCE_DIR}/fix_lbm_coupling/doc/fix_lb_mbb.md")
 
 add_executable(test_random_packing ${lbdem_tests_dir}/test_random_packing.cpp)
 target_link_libraries(test_random_packing PRIVATE lbdem_packing)
