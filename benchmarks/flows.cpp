@@ -4,7 +4,7 @@
 
 namespace bench {
 
-double viscosity(double tau) { return (tau - 0.5) / 3.0; }
+double viscosity(double tau) { return lbm::viscosity_of_tau(tau); }
 
 void set_equilibrium_field(lbm::Lattice& lat,
                            const std::function<std::array<double, 3>(double, double)>& u) {

@@ -62,7 +62,7 @@ int initialise_channel_profile(lbm::Lattice& lattice, InitialFlow kind) {
   const lbm::Decomposition& dec = cfg.decomposition;
   const double L = dec.global[std::size_t(axis)] > 0 ? dec.global[std::size_t(axis)] : n[axis];
   const double first = dec.offset[std::size_t(axis)];
-  const double nu = (cfg.tau - 0.5) * lbm::cs2;
+  const double nu = lbm::viscosity_of_tau(cfg.tau);
   const int Q = lattice.q();
   std::array<int, 3> c[32];  // directions and weights once, not per cell
   double w[32];

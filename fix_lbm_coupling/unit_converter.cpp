@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lbm/lattice.h"
+
 namespace lbdem {
 
 namespace {
@@ -19,9 +21,9 @@ void require_positive(const char* name, double value) {
 }  // namespace
 
 // Liu & Wu Eq. 5 solved for dt or tau (see unit_converter.h).
-double tau_from_dt(double dx, double nu, double dt) { return 0.5 + 3.0 * nu * dt / (dx * dx); }
-double dt_from_tau(double dx, double nu, double tau) { return (tau - 0.5) * dx * dx / (3.0 * nu); }
-double nu_lattice_from_tau(double tau) { return (tau - 0.5) / 3.0; }
+double tau_from_dt(double dx, double nu, double dt) { return lbm::tau_of_viscosity(nu * dt / (dx * dx)); }
+double dt_from_tau(double dx, double nu, double tau) { return lbm::viscosity_of_tau(tau) * dx * dx / nu; }
+double nu_lattice_from_tau(double tau) { return lbm::viscosity_of_tau(tau); }
 
 UnitConverter UnitConverter::from_tau(double dx, double rho_f, double nu, double tau) {
   require_positive("dx", dx);

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   cfg.tau = 1.1;
   cfg.collision = trt ? lbm::Collision::TRT : lbm::Collision::BGK;
   cfg.precision = single ? lbm::Precision::Single : lbm::Precision::Double;
-  const double g = 1e-6, nu = (cfg.tau - 0.5) / 3.0, D = cfg.ny;
+  const double g = 1e-6, nu = lbm::viscosity_of_tau(cfg.tau), D = cfg.ny;
   cfg.body_force = {g, 0.0, 0.0};
   auto lat = lbm::make_lattice(cfg);
 

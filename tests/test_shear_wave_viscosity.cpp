@@ -32,7 +32,7 @@ void run(lbm::Stencil stencil, lbm::Collision collision, double tau) {
   for (int z = 0; z < cfg.nz; ++z)
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < cfg.nx; ++x) lat->set_equilibrium(x, y, z, 1.0, {U * std::sin(k * (y + 0.5)), 0, 0});
-  const double nu = (tau - 0.5) / 3.0;
+  const double nu = lbm::viscosity_of_tau(tau);
   const long T = std::lround(1.0 / (nu * k * k));
   const long t1 = T / 10, t2 = T;
   lat->step(t1);

@@ -27,7 +27,7 @@ Result run(lbm::Collision collision, int nx, int ny, double tau, double g) {
   cfg.body_force = {g, 0.0, 0.0};
   auto lattice = lbm::make_lattice(cfg);
 
-  const double nu = (tau - 0.5) / 3.0, D = ny, u_max = g * D * D / (8.0 * nu);
+  const double nu = lbm::viscosity_of_tau(tau), D = ny, u_max = g * D * D / (8.0 * nu);
   double previous = 0.0;
   while (lattice->time() < 1000000) {  // steady: centreline change < 1e-12 over 1000 steps
     lattice->step(1000);
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--out") == 0) out = argv[i + 1];
   const int nx = 10, ny = 101;
   const double tau = 1.1, g = 1e-6;
-  const double nu = (tau - 0.5) / 3.0, D = ny;
+  const double nu = lbm::viscosity_of_tau(tau), D = ny;
   const Result bgk = run(lbm::Collision::BGK, nx, ny, tau, g);
   const Result trt = run(lbm::Collision::TRT, nx, ny, tau, g);
 

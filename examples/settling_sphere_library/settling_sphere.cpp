@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--steps")) steps = std::atol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--csv")) csv_path = argv[i + 1];
   }
-  const double tau = 0.65, nu = (tau - 0.5) / 3.0, rho_p = 3.0, g = 1.5696e-6;
+  const double tau = 0.65, nu = lbm::viscosity_of_tau(tau), rho_p = 3.0, g = 1.5696e-6;
   lbm::Config cfg;
   cfg.stencil = lbm::Stencil::D3Q19;
   cfg.nx = cfg.ny = cfg.nz = box;

@@ -36,6 +36,11 @@
 
 namespace lbm {
 
+// Lattice kinematic viscosity of the relaxation time tau (BGK, and TRT's
+// symmetric rate), nu = c_s^2 (tau - 1/2) with c_s^2 = 1/3, and its inverse.
+inline constexpr double viscosity_of_tau(double tau) { return (tau - 0.5) / 3.0; }
+inline constexpr double tau_of_viscosity(double nu) { return 0.5 + 3.0 * nu; }
+
 enum class Stencil { D2Q9, D3Q19 };
 enum class Collision { BGK, TRT };
 enum class Precision { Double, Single };
