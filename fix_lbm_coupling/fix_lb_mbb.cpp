@@ -460,6 +460,7 @@ void FixLbMbb::setup(int vflag)
   forces_meter_.reset();
   lubrication_meter_.reset();
   run_started_ = std::chrono::steady_clock::now();
+  run_first_dem_step_ = update->ntimestep;
   // A sub-cycle under way goes on across run commands and restarts, so that
   // a run split into pieces (adaptive runs go in chunks) is the same run.
   if (!cycle_continues_) {
@@ -621,8 +622,8 @@ double FixLbMbb::compute_vector(int n)
 
 void FixLbMbb::print_progress_header()
 {
-  message(format("%10s %12s %14s %14s %10s %10s %9s %7s", "LBM step", "DEM step", "time [s]",
-                 "max|u| [lat]", "Mach", "MLUPS", "<|y_r|>", "P_f"));
+  message(format("%10s %12s %14s %14s %10s %10s %9s %7s %9s %9s", "LBM step", "DEM step", "time [s]",
+                 "max|u| [lat]", "Mach", "MLUPS", "<|y_r|>", "P_f", "elapsed", "left"));
 }
 
 void FixLbMbb::print_progress()
@@ -632,10 +633,16 @@ void FixLbMbb::print_progress()
   const double mlups = global_mlups(interval_meter_);
   double yr = 0.0, pf = 0.0;
   const bool channel = channel_positions(yr, pf);
-  message(format("%10ld %12" PRId64 " %14.6g %14.6g %10.4g %10.4g %9s %7s", lattice_->time(),
+  // Wall time of this run command so far and, at its pace so far, to its
+  // last DEM step (an adaptive deck that runs in chunks: to the chunk's end).
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started_).count();
+  const double done = double(update->ntimestep - run_first_dem_step_);
+  const double left = done > 0.0 ? elapsed * double(update->laststep - update->ntimestep) / done : 0.0;
+  message(format("%10ld %12" PRId64 " %14.6g %14.6g %10.4g %10.4g %9s %7s %9s %9s", lattice_->time(),
                  int64_t(update->ntimestep), units_->time_to_si(double(lattice_->time())), u,
                  lbdem::lattice_mach(u), mlups,
-                 channel ? format("%.4f", yr).c_str() : "-", channel ? format("%.3f", pf).c_str() : "-"));
+                 channel ? format("%.4f", yr).c_str() : "-", channel ? format("%.3f", pf).c_str() : "-",
+                 lbdem::clock_text(elapsed).c_str(), lbdem::clock_text(left).c_str()));
   interval_meter_.reset();
 }
 

@@ -265,6 +265,7 @@ class FixLbMbb : public Fix {
   // |y_r| >= 1/2 (Eq. 24), when the walls form one channel; false otherwise.
   bool channel_positions(double &mean_abs_yr, double &p_f) const;
   long run_first_lbm_step_ = 0;
+  long long run_first_dem_step_ = 0;
 };
 
 }  // namespace LAMMPS_NS

@@ -3,10 +3,15 @@
 #pragma once
 
 #include <chrono>
+#include <string>
 
 #include "lbm/lattice.h"
 
 namespace lbdem {
+
+// A wall-clock duration as a progress line shows it: "42.1s", "12m05s",
+// "3h07m" (seconds, minutes and hours, whichever reads best).
+std::string clock_text(double seconds);
 
 // Largest |u| over the fluid cells, lattice units (solid cells report u = 0).
 double max_lattice_speed(const lbm::Lattice& lattice);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "channel_flow_estimate.h"
+#include "fluid_progress.h"
 #include "input_error.h"
 #include "lattice_frame.h"
 #include "lattice_geometry.h"
@@ -223,6 +224,11 @@ int main() {
           f.rho[2] == 0.0 && f.rho[1] == 9.0 && flags[1] == lbm::CellFlag::Obstacle && f.ux[1] == 0.0 &&
               std::abs(f.ux[2] - 0.3) < 1e-15);
   }
+
+  // The progress line's clock: seconds, minutes, hours.
+  check("progress clock: 42.1s, 12m05s, 3h07m",
+        lbdem::clock_text(42.14) == "42.1s" && lbdem::clock_text(725.0) == "12m05s" &&
+            lbdem::clock_text(3.0 * 3600.0 + 7.0 * 60.0) == "3h07m");
 
   std::printf("%s: %d failure(s)\n", failures ? "FAILED" : "PASSED", failures);
   return failures ? 1 : 0;

@@ -17,7 +17,7 @@ SPLIT = re.compile(r"time split: %s s in all; fluid \S+ %% \(kernel %s, ghost ex
                    r"particle coupling \S+ %% \(mapping %s, forces %s\), lubrication %s %%, "
                    r"DEM and the rest %s %%" % ((NUMBER,) * 8))
 ADAPTIVE = re.compile(r"adaptive sub-cycle: (\d+) LBM steps ran one DEM step of dt_LBM, (\d+) ran")
-PROGRESS = re.compile(r"fix lb/mbb: +(\d+) +\d+ +\S+ +\S+ +\S+ +\S+ +([0-9.]+) +([0-9.]+)\s*$", re.M)
+PROGRESS = re.compile(r"fix lb/mbb: +(\d+) +\d+ +\S+ +\S+ +\S+ +\S+ +([0-9.]+) +([0-9.]+)(?: +\S+ +\S+)?\s*$", re.M)
 HEADER = ("wall_s,kernel_s,exchange_s,links_s,mapping_s,forces_s,lubrication_s,dem_rest_s,"
           "single_steps,subcycled_steps,lbm_step,mean_abs_yr,p_f")
 
