@@ -1,5 +1,5 @@
 // What the checkpoint writer and reader agree on: the names in the file
-// (README.md, "Checkpoints"), the lattice's communicator and block, and the
+// (lbm_solver/io/README.md, "Checkpoints"), the lattice's communicator and block, and the
 // order of a block's cells (x fastest, as in the global arrays).
 #pragma once
 
