@@ -78,7 +78,9 @@ target_link_libraries(lbdem_pack PRIVATE lbdem_packing)
 # The fix's sources, the same for both engines.
 set(lb_mbb_fix_sources
   fix_lb_mbb.cpp
+  fix_lb_mbb_setup.cpp
   fix_lb_mbb_particles.cpp
+  fix_lb_mbb_subcycle.cpp
   fix_lb_mbb_lubrication.cpp
   fix_lb_mbb_checks.cpp
   fix_lb_mbb_atoms.cpp

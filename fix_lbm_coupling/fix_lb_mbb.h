@@ -1,8 +1,10 @@
 /* ----------------------------------------------------------------------
    fix lb/mbb: a fully resolved lattice Boltzmann fluid for the particles of
-   a LIGGGHTS simulation, coupled by Ladd's modified bounce-back (MBB).
+   a LIGGGHTS or LAMMPS simulation, coupled by Ladd's modified bounce-back
+   (MBB). The same class compiles against either engine's Fix
+   (engine/engine.h says what differs and where).
 
-   The fix owns the lattice. It is built from the LIGGGHTS box (one cell of
+   The fix owns the lattice. It is built from the engine's box (one cell of
    size dx per lattice site, periodic or wall faces from `boundary`) and runs
    one LBM step every `subcycle` DEM steps (end_of_step). Parameters are SI
    and converted by lbdem::UnitConverter. Documentation:
@@ -101,7 +103,7 @@ class FixLbMbb : public Fix {
   double compute_vector(int) override;
 
  private:
-  // Set-up, in the constructor.
+  // Set-up, in the constructor (fix_lb_mbb_setup.cpp).
   void require_supported_run() const;
   void parse_arguments(int narg, char **arg);
   lbdem::BoxDescription describe_box() const;
@@ -142,7 +144,8 @@ class FixLbMbb : public Fix {
   bool first_run_ = true;
 
   // One LBM step (ARCHITECTURE.md, "One LBM step"): the particle pieces live in
-  // fix_lb_mbb_particles.cpp, the lattice and coupling in lbm_solver.
+  // fix_lb_mbb_particles.cpp, the sub-cycle in fix_lb_mbb_subcycle.cpp, the
+  // lattice and coupling in lbm_solver.
   void advance_fluid_one_step();
   void map_particles_to_lattice();  // 1-2: solid cells, transitions, boundary links
   void check_particle_speeds() const;

@@ -38,7 +38,6 @@ struct LatticeGeometry {
   lbm::Faces faces{};
   std::array<double, 3> origin{0.0, 0.0, 0.0};  // box lo; cell (i, j, k) is centred
                                                  // at origin + (i + 1/2, j + 1/2, k + 1/2) dx
-  long cell_count() const { return long(cells[0]) * cells[1] * cells[2]; }
 };
 
 // The lattice stencil of a LIGGGHTS dimension: D2Q9 for 2, D3Q19 for 3.

@@ -70,11 +70,11 @@ template <class L, class R, class Coll, bool Odd>
 template <class L, class R, class Coll, bool Odd>
 void aa_stream_collide(R* __restrict pops, std::int64_t stride, const std::int64_t* offset,
                        const std::vector<Interval>& intervals, const CollisionParams<R>& params,
-                       int threads) {
+                       [[maybe_unused]] int threads) {
   const std::int64_t n_intervals = std::int64_t(intervals.size());
-  (void)threads;
-  // Threads only pay off above a few tens of thousands of cells.
-  const bool big = n_intervals > 0 && n_intervals * intervals[0].length > 16384;
+  // Threads only pay off above a few tens of thousands of cells (both
+  // unused in a build without OpenMP).
+  [[maybe_unused]] const bool big = n_intervals > 0 && n_intervals * intervals[0].length > 16384;
   const CollisionParams<R> p = params;
 #pragma omp parallel for schedule(static) num_threads(threads) if (big)
   for (std::int64_t k = 0; k < n_intervals; ++k)
