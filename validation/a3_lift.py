@@ -279,11 +279,11 @@ def main():
             inside = len(pts) == 4 and all(0.50 <= p[1] <= 0.93 for p in pts)
             res.check("d = %d: r/R within the paper's Fig. 15 range 0.55 - 0.88" % d,
                       "%.3f - %.3f" % (min(p[1] for p in pts), max(p[1] for p in pts)) if pts else "-",
-                      "0.55 - 0.88", "0.05", inside)
+                      "0.55 - 0.88", "0.05", inside, kind="paper")
         if (6, 100, 50, SWEEP_STEPS) in eq:
             r = r_over_R(eq[(6, 100, 50, SWEEP_STEPS)][0])
             res.check("d = 6, Re = 50: r/R against the paper's Fig. 14a (y/D ~ 0.2 / 0.8)", "%.4f" % r,
-                      PAPER_RE50, "0.05", abs(r - PAPER_RE50) < 0.05)
+                      PAPER_RE50, "0.05", abs(r - PAPER_RE50) < 0.05, kind="paper")
         # The zeros for other cases (a3_migration compares free disks with them).
         with open(os.path.join(out, "lift_zeros.json"), "w") as f:
             json.dump([{"d": c[0], "Re": c[2], "r_over_R": r_over_R(eq[c][0])} for c in cases

@@ -181,7 +181,7 @@ def check_set(a, res, coupling, results, max_steps):
         m = np.mean([results[k]["rR"] for k in conv_base])
         res.check(tag + "Re = 50, d = 6: r/R against the paper's Fig. 14a (y/D ~ 0.2 / 0.8)",
                   "%.4f" % m, PAPER_RE50, "0.05", abs(m - PAPER_RE50) < 0.05,
-                  "y/D = %.3f / %.3f" % ((1 - m) / 2, (1 + m) / 2))
+                  "y/D = %.3f / %.3f" % ((1 - m) / 2, (1 + m) / 2), kind="paper")
     else:
         res.fail(tag + "Re = 50, d = 6: r/R against the paper", "no converged run")
     if a.mode == "full":
@@ -195,7 +195,7 @@ def check_set(a, res, coupling, results, max_steps):
             inside = bool(pts) and all(0.50 <= p[1] <= 0.93 for p in pts)
             res.check(tag + "d = %d: r/R within the paper's Fig. 15 range 0.55 - 0.88" % d,
                       "%.3f - %.3f" % (min(p[1] for p in pts), max(p[1] for p in pts)) if pts else "-",
-                      "0.55 - 0.88", "0.05", inside)
+                      "0.55 - 0.88", "0.05", inside, kind="paper")
 
 
 def lift_zeros(out):
@@ -218,7 +218,7 @@ def check_lift_zeros(res, coupling, results, zeros):
     res.check("[%s] free disk (y0 = 40) against the zero of the co-moving lift (a3_lift), %d (d, Re)" % (
         coupling, len(pairs)), "largest difference %.4f" % worst, "equal", "%g" % LIFT_ZERO_TOL,
         worst < LIFT_ZERO_TOL, "; ".join("d %d Re %d: %.4f / %.4f" % (k[0], k[1], results[k]["rR"], z)
-                                        for k, z in pairs))
+                                        for k, z in pairs), kind="consistency")
 
 
 def equilibria_against_re(results, d):

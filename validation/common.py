@@ -76,6 +76,13 @@ def run_lbdem(lbdem, deck, workdir, variables, done_marker, reuse=False, timeout
     return text, wall
 
 
+def decides_pass(checks):
+    """A case passes when it has checks that decide and all of those pass (the
+    paper's own values are comparisons, not part of the verdict)."""
+    deciding = [c for c in checks if c.get("kind", "independent") != "paper"]
+    return bool(deciding) and all(c["passed"] for c in deciding)
+
+
 class Result:
     """Collects the checks of one case and writes result.json."""
 
@@ -85,11 +92,22 @@ class Result:
         self.t0 = time.time()
         os.makedirs(out_dir, exist_ok=True)
 
-    def check(self, name, measured, reference, tolerance, passed, detail=""):
+    # What a check's reference is (report.md says it beside each check):
+    #   independent  an analytic solution, a measurement, another method's
+    #                published result: decides the case's verdict
+    #   consistency  the code's own result by another route (e.g. the free
+    #                disk against the lift's zero): decides it too, but is no
+    #                validation
+    #   paper        the reference paper's own values, shown beside the
+    #                others as a comparison: reported, not part of the verdict
+    KINDS = ("independent", "consistency", "paper")
+
+    def check(self, name, measured, reference, tolerance, passed, detail="", kind="independent"):
+        assert kind in self.KINDS, kind
         self.checks.append(dict(name=name, measured=measured, reference=reference,
-                                tolerance=tolerance, passed=bool(passed), detail=detail))
-        print("  %-4s %s: %s (reference %s, tolerance %s) %s" % (
-            "PASS" if passed else "FAIL", name, measured, reference, tolerance, detail))
+                                tolerance=tolerance, passed=bool(passed), detail=detail, kind=kind))
+        print("  %-4s %s: %s (reference %s [%s], tolerance %s) %s" % (
+            "PASS" if passed else "FAIL", name, measured, reference, kind, tolerance, detail))
         sys.stdout.flush()
 
     def fail(self, name, why):
@@ -105,7 +123,7 @@ class Result:
         d = dict(case=self.case, title=self.title, checks=self.checks, notes=self.notes,
                  figures=self.figures, wall_seconds=time.time() - self.t0,
                  run_seconds=RUN_SECONDS[0],
-                 passed=bool(self.checks) and all(c["passed"] for c in self.checks))
+                 passed=decides_pass(self.checks))
         with open(os.path.join(self.dir, "result.json"), "w") as f:
             json.dump(d, f, indent=1)
         return d["passed"]

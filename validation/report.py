@@ -37,11 +37,21 @@ def main(out, mode, expected, wall):
     provenance = os.path.join(out, "provenance.md")
     if os.path.exists(provenance):
         L += [open(provenance).read().strip(), ""]
-    L += ["| case | result | checks passed | lbdem run time [s] |", "|---|---|---|---|"]
+    kinds = {"independent": "independent", "consistency": "own result (consistency)",
+             "paper": "the paper (comparison)"}
+    L += ["Each check says what its reference is: an independent one (analytic, measured, another "
+          "method's published result), the code's own result by another route (a consistency "
+          "check), or the paper's own values, which stand beside the others as a comparison and do "
+          "not decide a case's verdict.", ""]
+    L += ["| case | result | independent checks passed | consistency | against the paper | "
+          "lbdem run time [s] |", "|---|---|---|---|---|---|"]
     for c in cases:
-        n_ok = sum(ch["passed"] for ch in c["checks"])
-        L.append("| %s | **%s** | %d / %d | %.0f |" % (c["title"], "PASS" if c["passed"] else "FAIL",
-                                                  n_ok, len(c["checks"]), c.get("run_seconds", 0)))
+        def tally(kind):
+            mine = [ch for ch in c["checks"] if ch.get("kind", "independent") == kind]
+            return "%d / %d" % (sum(ch["passed"] for ch in mine), len(mine)) if mine else "-"
+        L.append("| %s | **%s** | %s | %s | %s | %.0f |" % (
+            c["title"], "PASS" if c["passed"] else "FAIL", tally("independent"), tally("consistency"),
+            tally("paper"), c.get("run_seconds", 0)))
         if not c["passed"]:
             failed.append(c["case"])
     for c in cases:
@@ -49,10 +59,14 @@ def main(out, mode, expected, wall):
         if c.get("missing"):
             L.append("**FAIL**: the case script ended without writing result.json (see its output).")
             continue
-        L += ["| check | measured | reference | tolerance | result |", "|---|---|---|---|---|"]
+        L += ["| check | measured | reference | reference is | tolerance | result |",
+              "|---|---|---|---|---|---|"]
         for ch in c["checks"]:
+            paper = ch.get("kind") == "paper"
+            verdict = ("agrees" if ch["passed"] else "differs") if paper else \
+                ("PASS" if ch["passed"] else "**FAIL**")
             cells = [ch["name"] + (" (" + ch["detail"] + ")" if ch["detail"] else ""), ch["measured"],
-                     ch["reference"], ch["tolerance"], "PASS" if ch["passed"] else "**FAIL**"]
+                     ch["reference"], kinds[ch.get("kind", "independent")], ch["tolerance"], verdict]
             L.append("| %s |" % " | ".join(str(x).replace("|", "\\|") for x in cells))
         for n in c["notes"]:
             L += ["", n]
