@@ -31,12 +31,17 @@ void FixLbMbb::resolve_contact_time()
 {
   double velocity = options_.contact_velocity.value_or(units_->velocity_to_si(expected_u_max_lattice_));
   double t_c = 1e300;
+  // The material per atom type, looked up once (LIGGGHTS searches its fixes
+  // for it), unless the keyword gives it for all.
+  std::vector<std::optional<lbdem::HertzMaterial>> material(std::size_t(atom->ntypes) + 1);
+  for (int type = 1; type <= atom->ntypes; ++type)
+    material[std::size_t(type)] =
+        options_.contact_material ? options_.contact_material : lbdem::engine::deck_material(lmp, type);
   int missing[2] = {0, 0};  // group atoms, group atoms without a material
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->mask[i] & groupbit) {
       ++missing[0];
-      const std::optional<lbdem::HertzMaterial> m =
-          options_.contact_material ? options_.contact_material : lbdem::engine::deck_material(lmp, atom->type[i]);
+      const std::optional<lbdem::HertzMaterial>& m = material[std::size_t(atom->type[i])];
       if (!m) ++missing[1];
       if (!m || !(velocity > 0.0)) continue;
       t_c = std::min(t_c, lbdem::hertz_contact_time(atom->rmass[i], atom->radius[i], m->youngs_modulus,
