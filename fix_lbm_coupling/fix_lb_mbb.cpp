@@ -256,7 +256,9 @@ void FixLbMbb::post_run()
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started_).count();
   // kernel, exchange, links, mapping, forces, lubrication, rest
-  double parts[7] = {t.kernel, t.exchange, run_meter_.seconds() - t.kernel - t.exchange, mapping_meter_.seconds(),
+  // The kernel's share includes the partially saturated cells' collision.
+  const double kernel = t.kernel + t.partial;
+  double parts[7] = {kernel, t.exchange, run_meter_.seconds() - kernel - t.exchange, mapping_meter_.seconds(),
                      forces_meter_.seconds(), lubrication_meter_.seconds(), 0.0};
   parts[6] = wall - run_meter_.seconds() - parts[3] - parts[4] - parts[5];
   MPI_Allreduce(MPI_IN_PLACE, parts, 7, MPI_DOUBLE, MPI_MAX, world);

@@ -236,7 +236,11 @@ class FixLbMbb : public Fix {
   std::string last_checkpoint_path_;
 
   // Particles.
-  std::unique_ptr<lbm::ParticleCoupling> coupling_;
+  // coupling mbb (lbm::ParticleCoupling) or psm (lbm::PartiallySaturatedCoupling)
+  std::unique_ptr<lbm::ResolvedCoupling> coupling_;
+  // The bounce-back coupling's memory between steps, for checkpoints; null with psm.
+  const lbm::ParticleCoupling *bounce_back_coupling() const;
+  lbm::ParticleCoupling *bounce_back_coupling();
   std::vector<lbm::Particle> particles_;  // this LBM step's list, owned and ghost atoms
   std::vector<int> particle_atom_;        // the atom index of each entry
   // Per atom [SI]: 0-2 held force, 3-5 held torque, 6-8 / 9-11 force and

@@ -23,11 +23,22 @@
 #include "group.h"
 #include "memory.h"
 #include "engine/engine.h"
+#include "lbm/psm_coupling.h"
 #include "text_format.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
 using lbdem::format;
+
+const lbm::ParticleCoupling *FixLbMbb::bounce_back_coupling() const
+{
+  return dynamic_cast<const lbm::ParticleCoupling *>(coupling_.get());
+}
+
+lbm::ParticleCoupling *FixLbMbb::bounce_back_coupling()
+{
+  return dynamic_cast<lbm::ParticleCoupling *>(coupling_.get());
+}
 
 void FixLbMbb::setup_particle_coupling()
 {
@@ -35,14 +46,27 @@ void FixLbMbb::setup_particle_coupling()
     fail(format("needs atom_style sphere (particles with radius, angular velocity and torque), the deck has "
                 "atom_style %s",
                 atom->atom_style));
-  lbm::CouplingOptions coupling;
-  coupling.refill = options_.refill;
-  coupling.exchange = options_.exchange;
-  coupling.gauge_pressure = options_.gauge_pressure;
-  coupling.boundary = options_.particle_boundary;
-  coupling.start_frame_velocity = frame_.velocity();  // the deck's frame
-  coupling_ = std::make_unique<lbm::ParticleCoupling>(*lattice_, coupling);
-  if (frame_.moving() && options_.exchange == lbm::MomentumExchange::Standard)
+  const bool bounce_back = options_.coupling == lbdem::LbMbbOptions::Coupling::BounceBack;
+  if (bounce_back) {
+    lbm::CouplingOptions coupling;
+    coupling.refill = options_.refill;
+    coupling.exchange = options_.exchange;
+    coupling.gauge_pressure = options_.gauge_pressure;
+    coupling.boundary = options_.particle_boundary;
+    coupling.start_frame_velocity = frame_.velocity();  // the deck's frame
+    coupling_ = std::make_unique<lbm::ParticleCoupling>(*lattice_, coupling);
+  } else {
+    coupling_ = std::make_unique<lbm::PartiallySaturatedCoupling>(*lattice_);
+    if (!options_.bounce_back_keywords.empty()) {
+      std::string given;
+      for (const std::string &k : options_.bounce_back_keywords) given += (given.empty() ? "" : ", ") + k;
+      warning("coupling psm: " + given + " belong" + (options_.bounce_back_keywords.size() == 1 ? "s" : "") +
+              " to the bounce-back coupling (coupling mbb) and ha" +
+              (options_.bounce_back_keywords.size() == 1 ? "s" : "ve") +
+              " no effect: partially saturated cells have no links and no cell transitions");
+    }
+  }
+  if (bounce_back && frame_.moving() && options_.exchange == lbm::MomentumExchange::Standard)
     warning("frame_velocity with exchange standard: cell transitions hand over the momentum of the cells as "
             "the moving lattice measures it, so the particles' motion depends on the frame (the standard "
             "exchange is not Galilean invariant); exchange galilean measures them relative to the surface");

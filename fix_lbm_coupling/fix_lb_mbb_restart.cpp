@@ -67,7 +67,7 @@ void FixLbMbb::read_fluid_checkpoint(const std::string &path)
 {
   lbm::CheckpointHeader header;
   try {
-    header = lbm::read_checkpoint(path, *lattice_, coupling_.get());
+    header = lbm::read_checkpoint(path, *lattice_, bounce_back_coupling());
   } catch (const std::exception &e) {
     fail(format("restart_from %s: %s", path.c_str(), e.what()));
   }
@@ -86,6 +86,15 @@ void FixLbMbb::read_fluid_checkpoint(const std::string &path)
                 units_->velocity_to_si(stored[2]), units_->velocity_to_si(u[0]), units_->velocity_to_si(u[1]),
                 units_->velocity_to_si(u[2])));
   }
+  // A bounce-back checkpoint holds solid cells and the cover's memory; a
+  // partially saturated one, fluid everywhere: neither continues the other.
+  const auto method = header.counters.find("coupling_psm");
+  const bool stored_psm = method != header.counters.end() && method->second == 1;
+  const bool psm = options_.coupling == lbdem::LbMbbOptions::Coupling::PartiallySaturated;
+  if (stored_psm != psm)
+    fail(format("restart_from %s: the checkpoint was written with coupling %s, but this deck gives coupling %s: "
+                "give the coupling it was written with",
+                path.c_str(), stored_psm ? "psm" : "mbb", psm ? "psm" : "mbb"));
   const auto dem = header.counters.find("dem_step");
   if (dem == header.counters.end())
     fail(format("restart_from %s: the checkpoint holds no DEM step (it was not written by fix lb/mbb)", path.c_str()));
@@ -118,7 +127,8 @@ void FixLbMbb::write_fluid_checkpoint()
       std::memcpy(&bits, &frame_.velocity()[std::size_t(a)], sizeof(double));
       if (frame_.moving()) counters[frame_counter_name(a)] = bits;
     }
-    lbm::write_checkpoint(path, *lattice_, coupling_.get(), counters);
+    if (options_.coupling == lbdem::LbMbbOptions::Coupling::PartiallySaturated) counters["coupling_psm"] = 1;
+    lbm::write_checkpoint(path, *lattice_, bounce_back_coupling(), counters);
   } catch (const std::exception &e) {
     fail(format("writing the checkpoint at LBM step %ld failed: %s", lattice_->time(), e.what()));
   }

@@ -233,6 +233,14 @@ void FixLbMbb::report_setup()
   if (options_.collision == lbm::Collision::TRT) collision += format(" (magic %g)", options_.magic);
   message(format("collision %s, tau = %.10g, nu = %g m^2/s -> nu_lattice = %.10g", collision.c_str(),
                  units_->tau(), units_->nu(), units_->nu_lattice()));
+  if (options_.coupling == lbdem::LbMbbOptions::Coupling::PartiallySaturated)
+    message("coupling psm: particles are partially saturated cells (Noble & Torczynski), weight B(eps, tau) of "
+            "each cell's solid fraction");
+  else
+    message(format("coupling mbb: modified bounce-back on the particles' links, %s surface, refill %s, %s exchange",
+                   options_.particle_boundary == lbm::ParticleBoundary::Linear ? "linear" : "half-way",
+                   options_.refill == lbm::RefillMethod::Equilibrium ? "eq" : "eq_neq",
+                   options_.exchange == lbm::MomentumExchange::Standard ? "standard" : "galilean"));
   if (options_.lattice_speed)
     message(format("lattice_speed %g at %g m/s: dt_LBM = u dx / U = %.10g s, subcycle %d -> the fix sets the "
                    "timestep to dt_LBM / %d = %.10g s",

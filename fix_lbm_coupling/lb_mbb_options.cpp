@@ -16,7 +16,7 @@ namespace {
 // Every keyword the parser knows, in the order of the doc page's table.
 const char* const keywords[] = {
     "dx", "rho", "nu", "tau", "dt", "lattice_speed", "gradP", "force", "lattice", "collision", "magic", "subcycle",
-    "contact_steps", "contact_velocity", "contact_material", "adaptive", "mach_limit", "thermo", "refill",
+    "contact_steps", "contact_velocity", "contact_material", "adaptive", "mach_limit", "thermo", "coupling", "refill",
     "exchange", "particle_boundary", "force_average", "lubrication", "lub_cutoff", "lub_min_gap", "lub_pairs",
     "gravity", "fluid_weight", "wall_velocity", "frame_velocity", "init_flow", "gauge_pressure", "fields",
     "fields_dir", "fields_units", "threads", "mass_correction", "checkpoint", "checkpoint_file",
@@ -150,6 +150,10 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
       const long n = parse_integer(key, v);
       if (n < 0) fail("thermo = " + v + " must be >= 0 (LBM steps between progress lines; 0 = none)");
       o.thermo = n;
+    } else if (key == "coupling") {
+      if (v == "mbb") o.coupling = LbMbbOptions::Coupling::BounceBack;
+      else if (v == "psm") o.coupling = LbMbbOptions::Coupling::PartiallySaturated;
+      else fail("coupling " + quoted(v) + " is not known (mbb: modified bounce-back, or psm: partially saturated cells)");
     } else if (key == "refill") {
       if (v == "eq") o.refill = lbm::RefillMethod::Equilibrium;
       else if (v == "eq_neq") o.refill = lbm::RefillMethod::EquilibriumNonEquilibrium;
@@ -280,6 +284,10 @@ LbMbbOptions parse_lb_mbb_options(const std::vector<std::string>& words) {
   if (o.lub_min_gap >= o.lub_cutoff)
     fail("lub_min_gap = " + number_text(o.lub_min_gap) + " must be below lub_cutoff = " +
          number_text(o.lub_cutoff));
+  // Kept, so that one deck runs either coupling by one keyword; the fix
+  // says they have no effect.
+  for (const char* mbb_only : {"refill", "exchange", "particle_boundary", "gauge_pressure"})
+    if (seen.count(mbb_only)) o.bounce_back_keywords.push_back(mbb_only);
   if (magic_given && o.collision != lbm::Collision::TRT)
     fail("keyword 'magic' (= " + number_text(o.magic) + ") is a TRT parameter: it needs 'collision trt'");
   return o;

@@ -33,11 +33,17 @@
 //                 keeps them to itself)
 //   mach_limit M  largest lattice Mach number |u|/c_s (> 0)    default: 0.5
 //   thermo N      progress line every N LBM steps, 0 = none    default: 1000
-//   refill eq|eq_neq  how uncovered cells are refilled           default: eq
-//   exchange standard|galilean  momentum exchange on links      default: standard
+//   coupling mbb|psm  how particles meet the fluid: mbb, modified bounce-back
+//                 on the links of the cells a particle covers (Ladd), or psm,
+//                 partially saturated cells (Noble & Torczynski; lbm/
+//                 psm_coupling.h); with psm, refill, exchange,
+//                 particle_boundary and gauge_pressure have no effect
+//                 (warned about)                                default: mbb
+//   refill eq|eq_neq  how uncovered cells are refilled (mbb)     default: eq
+//   exchange standard|galilean  momentum exchange on links (mbb) default: standard
 //   particle_boundary halfway|linear  particle surface on its links: half-way
 //                 (staircase) or where the surface crosses them, linear
-//                 interpolated bounce-back (lbm/particles.h)   default: halfway
+//                 interpolated bounce-back (lbm/particles.h; mbb) default: halfway
 //   force_average yes|no  average the force over two LBM steps default: yes
 //   lubrication yes|no  particle-wall lubrication (Eq. 21-22)  default: yes
 //   lub_cutoff H  lubrication cut-off gap h_c [dx]             default: 1
@@ -78,7 +84,7 @@
 //   gauge_pressure yes|no  link forces measured against the reference
 //                 pressure: without the rest state's share, which pulls
 //                 bodies together where their solid cells touch
-//                 (lbm::CouplingOptions)                       default: yes
+//                 (lbm::CouplingOptions; mbb)                  default: yes
 //   fields N      write the fluid fields (HDF5 + XDMF) every N LBM steps default: 0 (none)
 //   fields_dir D  folder of the field files                   default: fields
 //   fields_units si|lattice|both                              default: si
@@ -105,6 +111,7 @@ namespace lbdem {
 
 struct LbMbbOptions {
   enum class Drive { None, PressureGradient, ForceDensity };
+  enum class Coupling { BounceBack, PartiallySaturated };
 
   double dx = 0.0;
   double rho = 0.0;
@@ -127,6 +134,8 @@ struct LbMbbOptions {
   std::optional<HertzMaterial> contact_material;
   double mach_limit = 0.5;
   long thermo = 1000;
+  Coupling coupling = Coupling::BounceBack;
+  std::vector<std::string> bounce_back_keywords;  // those of refill, exchange, particle_boundary, gauge_pressure given
   lbm::RefillMethod refill = lbm::RefillMethod::Equilibrium;
   lbm::MomentumExchange exchange = lbm::MomentumExchange::Standard;
   lbm::ParticleBoundary particle_boundary = lbm::ParticleBoundary::HalfWay;

@@ -13,6 +13,8 @@ add_library(lbm_solver
   src/cell_transitions.cpp
   src/moving_links.cpp
   src/particle_images.cpp
+  src/psm_coupling.cpp
+  src/solid_fraction.cpp
   src/cover_memory.cpp
   src/instantiate_d2q9.cpp
   src/instantiate_d3q19.cpp

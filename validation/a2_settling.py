@@ -14,6 +14,12 @@ Tolerance: 10 % quick (50^3, r = 5: 5 cells per radius, 8000 steps),
 7 % full (100^3): the staircase sphere's hydrodynamic radius is uncertain
 by about a third of a cell, 7 % of r = 5. A missing 1/c_s^2 in the moving-
 boundary term, or a wrong force unit, is a factor of order one.
+Both couplings run each case: the modified bounce-back (coupling mbb) and
+the partially saturated cells (coupling psm), with the same reference and
+tolerance: the partially saturated sphere's hydrodynamic radius is also
+uncertain by a fraction of a cell (its solid fraction is exact, but the
+blended collision lets some flow through the surface cells, more so at
+small tau).
 Also checked (consistency): the run has settled (the velocity changed by
 less than 1 % over the last fifth of the run: the box-scale flow's start-up
 has decayed to e^-5.9 = 0.3 % of itself), and the held hydrodynamic force
@@ -60,12 +66,12 @@ def main():
     else:
         cases, steps, tol = [(100, 5), (100, 8), (100, 10)], 30000, 0.07
     rows, series = [], {}
-    for N, r in cases:
-        wd = os.path.join(out, "runs", "N%d_r%d" % (N, r))
-        label = "N = %d, r = %d" % (N, r)
+    for (N, r), coupling in [(c, m) for c in cases for m in ("mbb", "psm")]:
+        wd = os.path.join(out, "runs", "N%d_r%d%s" % (N, r, "" if coupling == "mbb" else "_" + coupling))
+        label = "N = %d, r = %d, %s" % (N, r, coupling)
         try:
             _, wall = common.run_lbdem(a.lbdem, DECK, wd, dict(N=N, r=r, steps=steps, every=100,
-                                       out="series.txt"), "a2 done", a.reuse)
+                                       out="series.txt", method=coupling), "a2 done", a.reuse)
             data = np.loadtxt(os.path.join(wd, "series.txt"), comments="#", ndmin=2)
             if data.shape[0] < 20 or data[-1, 0] < steps or not np.all(np.isfinite(data)):
                 raise RuntimeError("series incomplete or not finite")
@@ -83,9 +89,9 @@ def main():
         kinv = periodic_factor(r, N)
         uref = stokes(r) * kinv
         ratio = U / uref
-        series[(N, r)] = (t, u / uref, F / F_eff)
+        series[(N, r, coupling)] = (t, u / uref, F / F_eff)
         re_p = U * 2 * r / NU_LAT
-        rows.append((N, r, steps, U, stokes(r), kinv, uref, ratio, drift, Fr, re_p,
+        rows.append((N, r, coupling, steps, U, stokes(r), kinv, uref, ratio, drift, Fr, re_p,
                      PAPER.get(r, (float("nan"),) * 2)[0] if N == 100 else float("nan"), wall))
         res.check("%s: U / U_ref (Stokes x periodic factor %.4f)" % (label, kinv),
                   "%.4f" % ratio, "1", "%g" % tol, abs(ratio - 1) < tol,
@@ -103,26 +109,26 @@ def main():
 
     with open(os.path.join(out, "a2_terminal_velocity.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["N", "r", "steps", "U_measured", "U_stokes", "periodic_factor", "U_ref",
+        w.writerow(["N", "r", "coupling", "steps", "U_measured", "U_stokes", "periodic_factor", "U_ref",
                     "U_over_U_ref", "drift_last20pct", "F_over_F_eff", "Re_p", "U_paper_tableII",
                     "wall_s"])
         for row in rows:
             w.writerow(["%.6g" % x if isinstance(x, float) else x for x in row])
     with open(os.path.join(out, "a2_series.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["N", "r", "lbm_step", "u_over_U_ref", "F_over_F_eff"])
-        for (N, r), (t, un, fn) in series.items():
+        w.writerow(["N", "r", "coupling", "lbm_step", "u_over_U_ref", "F_over_F_eff"])
+        for (N, r, m), (t, un, fn) in series.items():
             for x, y, z in zip(t, un, fn):
-                w.writerow([N, r, int(x), "%.6f" % y, "%.6f" % z])
+                w.writerow([N, r, m, int(x), "%.6f" % y, "%.6f" % z])
 
     if series:
         fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-        for (N, r), (t, un, fn) in series.items():
+        for (N, r, m), (t, un, fn) in series.items():
             uref = stokes(r) * periodic_factor(r, N)
-            ax[0].plot(t, un * uref * 1e4, label="r = %d, N = %d" % (r, N))
+            ax[0].plot(t, un * uref * 1e4, label="r = %d, N = %d, %s" % (r, N, m))
             ax[0].axhline(uref * 1e4, ls=":", c="gray", lw=0.8)
-            ax[1].plot(t * NU_LAT / r ** 2, un, label="u / U_ref, r = %d" % r)
-            ax[1].plot(t * NU_LAT / r ** 2, fn, "--", label="F / F_eff, r = %d" % r)
+            ax[1].plot(t * NU_LAT / r ** 2, un, label="u / U_ref, r = %d, %s" % (r, m))
+            ax[1].plot(t * NU_LAT / r ** 2, fn, "--", label="F / F_eff, r = %d, %s" % (r, m))
         ax[0].set_xlabel("LBM step"); ax[0].set_ylabel("settling velocity [1e-4 lattice]")
         ax[0].set_title("(a) velocity (dotted: Stokes x periodic factor)"); ax[0].legend(fontsize=8)
         ax[1].set_xscale("log"); ax[1].axhline(1, c="k", lw=0.8)
@@ -131,12 +137,12 @@ def main():
         fig.tight_layout(); fig.savefig(os.path.join(out, "a2_settling.png"), dpi=110)
         res.figure("a2_settling/a2_settling.png", "Fig. 12 analogue: settling velocity and the "
                    "held hydrodynamic force against time.")
-    lines = ["| N | r | steps | U measured | U Stokes (Eq. A3) | periodic factor | U ref | "
+    lines = ["| N | r | coupling | steps | U measured | U Stokes (Eq. A3) | periodic factor | U ref | "
              "U/U_ref | drift | F/F_eff | Re_p | Table II simulation | U/Table II | run [s] |",
-             "|" + "---|" * 14]
-    for (N, r, st, U, us, k, ur, ra, dr, fr, rp, pap, wall) in rows:
-        lines.append("| %d | %d | %d | %.4e | %.4e | %.4f | %.4e | %.4f | %.4f | %.4f | %.3f | %s | %s | %.0f |" % (
-            N, r, st, U, us, k, ur, ra, dr, fr, rp, "-" if math.isnan(pap) else "%.4e" % pap,
+             "|" + "---|" * 15]
+    for (N, r, m, st, U, us, k, ur, ra, dr, fr, rp, pap, wall) in rows:
+        lines.append("| %d | %d | %s | %d | %.4e | %.4e | %.4f | %.4e | %.4f | %.4f | %.4f | %.3f | %s | %s | %.0f |" % (
+            N, r, m, st, U, us, k, ur, ra, dr, fr, rp, "-" if math.isnan(pap) else "%.4e" % pap,
             "-" if math.isnan(pap) else "%.3f" % (U / pap), wall))
     res.note("\n".join(lines))
     res.note("Box N^3, fully periodic, dx = 4 um, water, tau = 0.65 (nu = 0.05 lattice), "

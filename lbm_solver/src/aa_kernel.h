@@ -39,15 +39,13 @@ struct Interval {
 // collision must be fully unrolled and inlined for g[] to live in
 // registers: collide() is always_inline and every direction loop carries
 // "#pragma GCC unroll".
-template <class L, class R, class Coll, bool Odd>
-[[gnu::always_inline]] inline void aa_interval(R* __restrict pops, std::int64_t stride,
-                                               const std::int64_t* offset, std::int64_t start,
-                                               int length, const CollisionParams<R>& p) {
-  constexpr int Q = L::Q;
-  const R* rd[Q];
-  R* wr[Q];
+// Where the populations of the cell at padded index `start` are read from
+// and written to, on an even or an odd step (the rule above).
+template <class L, class R, bool Odd>
+[[gnu::always_inline]] inline void aa_slots(R* __restrict pops, std::int64_t stride, const std::int64_t* offset,
+                                            std::int64_t start, const R* rd[], R* wr[]) {
 #pragma GCC unroll 32
-  for (int i = 0; i < Q; ++i) {
+  for (int i = 0; i < L::Q; ++i) {
     if constexpr (Odd) {
       rd[i] = pops + opposite(i) * stride + start - offset[i];
       wr[i] = pops + i * stride + start + offset[i];
@@ -56,6 +54,16 @@ template <class L, class R, class Coll, bool Odd>
       wr[i] = pops + opposite(i) * stride + start;
     }
   }
+}
+
+template <class L, class R, class Coll, bool Odd>
+[[gnu::always_inline]] inline void aa_interval(R* __restrict pops, std::int64_t stride,
+                                               const std::int64_t* offset, std::int64_t start,
+                                               int length, const CollisionParams<R>& p) {
+  constexpr int Q = L::Q;
+  const R* rd[Q];
+  R* wr[Q];
+  aa_slots<L, R, Odd>(pops, stride, offset, start, rd, wr);
 #pragma GCC ivdep
   for (int x = 0; x < length; ++x) {
     R g[Q];
@@ -64,6 +72,29 @@ template <class L, class R, class Coll, bool Odd>
     Coll::collide(g, p);
 #pragma GCC unroll 32
     for (int i = 0; i < Q; ++i) wr[i][x] = g[i];
+  }
+}
+
+// The same step for cells given one by one, each with its own record
+// (partially saturated cells: psm_collision.h). The cells are independent
+// as in an interval, and disjoint from the intervals' cells.
+template <class L, class R, class CellColl, bool Odd, class Cell>
+void aa_cell_list(R* __restrict pops, std::int64_t stride, const std::int64_t* offset, std::vector<Cell>& cells,
+                  const CollisionParams<R>& params, [[maybe_unused]] int threads) {
+  constexpr int Q = L::Q;
+  const std::int64_t n = std::int64_t(cells.size());
+  const CollisionParams<R> p = params;
+#pragma omp parallel for schedule(static) num_threads(threads) if (n > 4096)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const R* rd[Q];
+    R* wr[Q];
+    aa_slots<L, R, Odd>(pops, stride, offset, cells[std::size_t(k)].cell, rd, wr);
+    R g[Q];
+#pragma GCC unroll 32
+    for (int i = 0; i < Q; ++i) g[i] = *rd[i];
+    CellColl::collide(g, p, cells[std::size_t(k)]);
+#pragma GCC unroll 32
+    for (int i = 0; i < Q; ++i) *wr[i] = g[i];
   }
 }
 

@@ -76,11 +76,12 @@ inline void LatticeImpl<L, R>::rebuild_geometry() {
                                intervals_.begin() + std::ptrdiff_t(row_intervals_[r + 1]));
       } else {
         const CellFlag* row = flags_.data() + grid_.index(0, y, z);
+        const std::uint8_t* partial = partial_mask_.data() + grid_.index(0, y, z);
         int x = 0;
         while (x < grid_.nx) {
-          while (x < grid_.nx && row[x] != CellFlag::Fluid) ++x;
+          while (x < grid_.nx && (row[x] != CellFlag::Fluid || partial[x])) ++x;
           const int x0 = x;
-          x = end_of_fluid_run(row, x, grid_.nx);
+          x = end_of_fluid_run(row, partial, x, grid_.nx);
           if (x > x0) next_intervals_.push_back({grid_.index(x0, y, z), std::int32_t(x - x0)});
         }
       }
@@ -95,20 +96,22 @@ inline void LatticeImpl<L, R>::rebuild_geometry() {
   geometry_dirty_ = false;
 }
 
-// First non-fluid cell of row[x..n) (n if none). Fluid is the flag 0, so
-// eight cells at a time are fluid when their bytes read as one zero word:
-// the geometry is rebuilt after every step in which a particle covered or
+// First cell of row[x..n) that is not plain fluid (a solid or a partially
+// saturated cell; n if none). Fluid is the flag 0, so eight cells at a time
+// are plain fluid when their flag and mask bytes read as zero words: the
+// geometry is rebuilt after every step in which a particle covered or
 // uncovered a cell, and a row of a suspension is mostly long fluid runs.
 template <class L, class R>
-inline int LatticeImpl<L, R>::end_of_fluid_run(const CellFlag* row, int x, int n) {
+inline int LatticeImpl<L, R>::end_of_fluid_run(const CellFlag* row, const std::uint8_t* partial, int x, int n) {
   static_assert(std::uint8_t(CellFlag::Fluid) == 0 && sizeof(CellFlag) == 1);
   while (x + 8 <= n) {
-    std::uint64_t word;
+    std::uint64_t word, mask;
     std::memcpy(&word, row + x, sizeof word);
-    if (word != 0) break;
+    std::memcpy(&mask, partial + x, sizeof mask);
+    if ((word | mask) != 0) break;
     x += 8;
   }
-  while (x < n && row[x] == CellFlag::Fluid) ++x;
+  while (x < n && row[x] == CellFlag::Fluid && !partial[x]) ++x;
   return x;
 }
 

@@ -24,6 +24,7 @@
 #include "lbm/lattice.h"
 #include "link_passes.h"
 #include "lbm/padded_grid.h"
+#include "lbm/psm_collision.h"
 #include "ghost_exchange.h"
 #include "watchdog.h"
 
@@ -51,6 +52,7 @@ class LatticeImpl final : public Lattice {
     if (!mem) throw std::bad_alloc();
     pops_.reset(static_cast<R*>(mem));
     flags_.assign(std::size_t(grid_.cells), CellFlag::Fluid);
+    partial_mask_.assign(std::size_t(grid_.cells), 0);
     exchange_ = GhostExchange(grid_, L::D, cfg_.faces, cfg_.decomposition, Q, L::c.data());
     set_body_force(cfg.body_force);
     sync_ghost_walls();
@@ -75,12 +77,7 @@ class LatticeImpl final : public Lattice {
         flag == CellFlag::MovingWall)
       walls_dirty_ = true;
     f = flag;
-    geometry_dirty_ = true;
-    if (!all_rows_dirty_) {
-      std::uint8_t& row = dirty_rows_[std::size_t(y + grid_.ny * z)];
-      if (!row) changed_rows_.push_back(y + grid_.ny * z);
-      row = 1;
-    }
+    mark_row_dirty(y, z);
   }
   CellFlag flag(int x, int y, int z) const override { return flags_[grid_.index(x, y, z)]; }
 
@@ -167,6 +164,42 @@ class LatticeImpl final : public Lattice {
 
   void set_moving_links(std::vector<MovingLink>* links) override { moving_ = links; }
 
+  // partial_mask_ marks the listed cells (1), so that the intervals skip
+  // them; only the rows where a cell joined or left the list are rebuilt.
+  void set_partial_cells(std::vector<PartialCell>* cells) override {
+    constexpr std::uint8_t kListed = 1, kListedAgain = 2;
+    if (cells)
+      for (const PartialCell& pc : *cells) {
+        int x, y, z;
+        grid_.coords(pc.cell, x, y, z);
+        if (pc.cell < 0 || pc.cell >= grid_.cells || !grid_.interior(x, y, z) ||
+            flags_[std::size_t(pc.cell)] != CellFlag::Fluid)
+          throw std::invalid_argument("lbm::Lattice::set_partial_cells: cell " + std::to_string(pc.cell) +
+                                      " is not an interior fluid cell");
+        std::uint8_t& m = partial_mask_[std::size_t(pc.cell)];
+        if (m == kListedAgain)
+          throw std::invalid_argument("lbm::Lattice::set_partial_cells: cell " + std::to_string(pc.cell) +
+                                      " is listed twice");
+        if (m == 0) mark_row_dirty(y, z);
+        m = kListedAgain;
+      }
+    for (std::int64_t c : partial_marked_) {
+      std::uint8_t& m = partial_mask_[std::size_t(c)];
+      if (m != kListed) continue;
+      m = 0;
+      int x, y, z;
+      grid_.coords(c, x, y, z);
+      mark_row_dirty(y, z);
+    }
+    partial_marked_.clear();
+    if (cells)
+      for (const PartialCell& pc : *cells) {
+        partial_mask_[std::size_t(pc.cell)] = kListed;
+        partial_marked_.push_back(pc.cell);
+      }
+    partial_ = cells;
+  }
+
   void step(long n) override {
     for (long s = 0; s < n; ++s) {
       // Static walls seen through the ghost layer: a collective update
@@ -183,6 +216,11 @@ class LatticeImpl final : public Lattice {
       const Clock::time_point t0 = Clock::now();
       if (time_ % 2 == 0) run_kernel<false>();
       else run_kernel<true>();
+      const Clock::time_point t_partial = Clock::now();
+      if (partial_ && !partial_->empty()) {
+        if (time_ % 2 == 0) run_partial_kernel<false>();
+        else run_partial_kernel<true>();
+      }
       const Clock::time_point t1 = Clock::now();
       if (time_ % 2 == 0) exchange_.fill_ghost_slots(pops_.get(), grid_.stride);
       else exchange_.return_ghost_slots(pops_.get(), grid_.stride);
@@ -190,7 +228,8 @@ class LatticeImpl final : public Lattice {
       if (time_ % 2 == 0) link_pass<false>();
       else link_pass<true>();
       const Clock::time_point t3 = Clock::now();
-      timings_.kernel += std::chrono::duration<double>(t1 - t0).count();
+      timings_.kernel += std::chrono::duration<double>(t_partial - t0).count();
+      timings_.partial += std::chrono::duration<double>(t1 - t_partial).count();
       timings_.exchange += std::chrono::duration<double>(t2 - t1).count();
       timings_.links += std::chrono::duration<double>(t3 - t2).count();
       ++timings_.steps;
@@ -230,25 +269,27 @@ class LatticeImpl final : public Lattice {
     return out;
   }
 
+  // The shifted populations summed apart from the rest mass (one per cell):
+  // their sum is small, so it keeps the digits a mass balance needs.
   double total_mass() const override {
-    double m = 0.0;
+    double deviation = 0.0;
+    long cells = 0;
     for_each_fluid_cell([&](std::int64_t c) {
       R g[Q];
       gather(c, g);
-      for (int i = 0; i < Q; ++i) m += double(g[i]) + L::w[i];
+      for (int i = 0; i < Q; ++i) deviation += double(g[i]);
+      ++cells;
     });
-    return m;
+    return double(cells) + deviation;
   }
 
   void add_uniform_density(double delta) override {
-    ensure_geometry();
-    for (const Interval& iv : intervals_)
-      for (int x = 0; x < iv.length; ++x) {
-        R g[Q];
-        gather(iv.start + x, g);
-        for (int i = 0; i < Q; ++i) g[i] += R(L::w[i] * delta);
-        scatter(iv.start + x, g);
-      }
+    for_each_fluid_cell([&](std::int64_t c) {
+      R g[Q];
+      gather(c, g);
+      for (int i = 0; i < Q; ++i) g[i] += R(L::w[i] * delta);
+      scatter(c, g);
+    });
   }
 
   std::array<double, 3> total_momentum() const override {
@@ -264,7 +305,7 @@ class LatticeImpl final : public Lattice {
 
   long fluid_cells() const override {
     ensure_geometry();
-    long n = 0;
+    long n = partial_ ? long(partial_->size()) : 0;
     for (const Interval& iv : intervals_) n += iv.length;
     return n;
   }
@@ -312,22 +353,48 @@ class LatticeImpl final : public Lattice {
     if (geometry_dirty_) const_cast<LatticeImpl*>(this)->rebuild_geometry();
   }
 
+  // The fluid cells: the intervals' and the partially saturated ones.
   template <class F>
   void for_each_fluid_cell(F&& f) const {
     ensure_geometry();
     for (const Interval& iv : intervals_)
       for (int x = 0; x < iv.length; ++x) f(iv.start + x);
+    if (partial_)
+      for (const PartialCell& pc : *partial_) f(pc.cell);
   }
 
+  void mark_row_dirty(int y, int z) {
+    geometry_dirty_ = true;
+    if (all_rows_dirty_) return;
+    std::uint8_t& row = dirty_rows_[std::size_t(y + grid_.ny * z)];
+    if (!row) changed_rows_.push_back(y + grid_.ny * z);
+    row = 1;
+  }
+
+  // Calls run(Coll{}) with the collision policy of the configuration: the
+  // one run-time choice per step, outside the cell loops.
+  template <class Run>
+  void with_collision(Run&& run) {
+    if (cfg_.collision == Collision::BGK) {
+      if (forced_) run(BGK<L, R, true>{});
+      else run(BGK<L, R, false>{});
+    } else {
+      if (forced_) run(TRT<L, R, true>{});
+      else run(TRT<L, R, false>{});
+    }
+  }
   template <bool Odd>
   void run_kernel() {
-    if (cfg_.collision == Collision::BGK) {
-      if (forced_) kernel<BGK<L, R, true>, Odd>();
-      else kernel<BGK<L, R, false>, Odd>();
-    } else {
-      if (forced_) kernel<TRT<L, R, true>, Odd>();
-      else kernel<TRT<L, R, false>, Odd>();
-    }
+    with_collision([this](auto coll) { kernel<decltype(coll), Odd>(); });
+  }
+  template <bool Odd>
+  void run_partial_kernel() {
+    with_collision([this](auto coll) { partial_kernel<decltype(coll), Odd>(); });
+  }
+  template <class Coll, bool Odd>
+  void partial_kernel() {
+    aa_cell_list<L, R, PartiallySaturated<L, R, Coll>, Odd>(pops_.get(), grid_.stride, offset_, *partial_,
+                                                            params_, threads_);
   }
   template <class Coll, bool Odd>
   void kernel() {
@@ -365,7 +432,7 @@ class LatticeImpl final : public Lattice {
   // links (lattice_geometry_pass.h).
   void sync_ghost_walls();
   void rebuild_geometry();
-  static int end_of_fluid_run(const CellFlag* row, int x, int n);
+  static int end_of_fluid_run(const CellFlag* row, const std::uint8_t* partial, int x, int n);
   void rebuild_wall_links();
   std::array<double, 3> wall_velocity_of(std::int64_t t) const;
 
@@ -389,6 +456,9 @@ class LatticeImpl final : public Lattice {
   bool all_rows_dirty_ = true;
   std::vector<StaticLink> wall_links_;
   std::vector<MovingLink>* moving_ = nullptr;
+  std::vector<PartialCell>* partial_ = nullptr;
+  std::vector<std::uint8_t> partial_mask_;  // 1 for the cells of *partial_
+  std::vector<std::int64_t> partial_marked_;
   CollisionParams<R> params_{};
   bool forced_ = false;
   bool geometry_dirty_ = true;

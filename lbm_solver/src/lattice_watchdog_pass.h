@@ -29,6 +29,25 @@ inline void LatticeImpl<L, R>::check_stability() const {
   int bad_kind = 0;
   double bad_value = 0.0;
   const double mach2_limit = cfg_.watchdog.mach_limit * cfg_.watchdog.mach_limit * cs2;
+  // The cell's kind of failure (0: none) and its value.
+  auto examine = [&](std::int64_t c, int& kind, double& value) {
+    R g[Q];
+    gather(c, g);
+    const CellMoments m = moments_of(g);
+    const double uu = m.u[0] * m.u[0] + m.u[1] * m.u[1] + m.u[2] * m.u[2];
+    kind = 0;
+    value = 0.0;
+    if (!std::isfinite(m.rho) || !std::isfinite(uu)) {
+      kind = 1;
+      value = std::isfinite(m.rho) ? uu : m.rho;
+    } else if (m.rho <= 0.0) {
+      kind = 2;
+      value = m.rho;
+    } else if (uu > mach2_limit) {
+      kind = 3;
+      value = std::sqrt(uu / cs2);
+    }
+  };
   const std::int64_t n_iv = std::int64_t(intervals_.size());
 #pragma omp parallel for schedule(static) num_threads(threads_) if (grid_.cells > 16384)
   for (std::int64_t k = 0; k < n_iv; ++k) {
@@ -39,22 +58,9 @@ inline void LatticeImpl<L, R>::check_stability() const {
     double worst_value = 0.0;
     for (int x = 0; x < intervals_[k].length; ++x) {
       const std::int64_t c = intervals_[k].start + x;
-      R g[Q];
-      gather(c, g);
-      const CellMoments m = moments_of(g);
-      const double uu = m.u[0] * m.u[0] + m.u[1] * m.u[1] + m.u[2] * m.u[2];
-      int kind = 0;
-      double value = 0.0;
-      if (!std::isfinite(m.rho) || !std::isfinite(uu)) {
-        kind = 1;
-        value = std::isfinite(m.rho) ? uu : m.rho;
-      } else if (m.rho <= 0.0) {
-        kind = 2;
-        value = m.rho;
-      } else if (uu > mach2_limit) {
-        kind = 3;
-        value = std::sqrt(uu / cs2);
-      }
+      int kind;
+      double value;
+      examine(c, kind, value);
       if (kind != 0 && (worst_cell < 0 || worse(kind, value, c, worst_kind, worst_value, worst_cell))) {
         worst_cell = c;
         worst_kind = kind;
@@ -69,6 +75,17 @@ inline void LatticeImpl<L, R>::check_stability() const {
       bad_value = worst_value;
     }
   }
+  if (partial_)
+    for (const PartialCell& pc : *partial_) {
+      int kind;
+      double value;
+      examine(pc.cell, kind, value);
+      if (kind != 0 && (bad_cell < 0 || worse(kind, value, pc.cell, bad_kind, bad_value, bad_cell))) {
+        bad_cell = pc.cell;
+        bad_kind = kind;
+        bad_value = value;
+      }
+    }
   if (bad_cell >= 0) {
     int x, y, z;
     grid_.coords(bad_cell, x, y, z);

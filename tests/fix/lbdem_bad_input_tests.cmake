@@ -160,6 +160,13 @@ lbdem_deck_test(lbdem_bad_opt_threads_negative ${bad_decks}/in.channel failure P
 #: lbdem_bad_opt_threads_too_many | more than 4096 threads | threads
 lbdem_deck_test(lbdem_bad_opt_threads_too_many ${bad_decks}/in.channel failure PATTERNS
   "threads = 5000 must be" VARS args "${bad_base} tau 1.1 threads 5000")
+#: lbdem_bad_opt_coupling_unknown | an unknown coupling method | coupling
+lbdem_deck_test(lbdem_bad_opt_coupling_unknown ${bad_decks}/in.channel failure PATTERNS
+  "coupling 'ibm' is not known \\(mbb: modified bounce-back, or psm: partially saturated cells\\)" VARS args "${bad_base} tau 1.1 coupling ibm")
+#: lbdem_bad_warned_psm_with_refill | bounce-back keywords with coupling psm | coupling, refill, exchange
+lbdem_deck_test(lbdem_bad_warned_psm_with_refill ${bad_decks}/in.channel success PATTERNS
+  "WARNING: Fix lb/mbb: coupling psm: refill, exchange belong to the bounce-back coupling \\(coupling mbb\\) and have no effect"
+  VARS args "${bad_base} tau 1.1 coupling psm refill eq_neq exchange galilean" steps 1)
 #: lbdem_bad_opt_refill_unknown | an unknown refill method | refill
 lbdem_deck_test(lbdem_bad_opt_refill_unknown ${bad_decks}/in.channel failure PATTERNS
   "refill 'neq' is not known \\(eq or eq_neq\\)" VARS args "${bad_base} tau 1.1 refill neq")

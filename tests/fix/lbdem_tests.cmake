@@ -204,6 +204,12 @@ lbdem_deck_test(lbdem_settling_sphere_linear ${PROJECT_SOURCE_DIR}/examples/sett
 # a translating sphere sees no difference (0.9775 against 0.9766).
 lbdem_deck_test(lbdem_settling_sphere_galilean ${PROJECT_SOURCE_DIR}/examples/settling_sphere/in.settling
   success PATTERNS "settling check: PASS" VARS N 50 r 5 steps 6000 boundary linear exchange galilean tol 0.04)
+# The same sphere as partially saturated cells (coupling psm): its solid
+# fraction is exact to 1e-5 per cell, so its hydrodynamic radius is off by
+# less than the staircase's; held to the interpolated surface's 4 %.
+lbdem_deck_test(lbdem_settling_sphere_psm ${PROJECT_SOURCE_DIR}/examples/settling_sphere/in.settling
+  success PATTERNS "coupling psm: particles are partially saturated cells" "settling check: PASS"
+  VARS N 50 r 5 steps 6000 method psm tol 0.04)
 
 # A free disk in channel flow with the Galilean-invariant exchange and the
 # interpolated surface ends where it should from either side, not wherever
@@ -245,6 +251,9 @@ lbdem_deck_test(lbdem_bad_frame ${lbdem_decks}/in.bad_frame failure PATTERNS
 # shear rate (Stokes limit, d / H = 0.1, Re_p = 0.09, 16 cells per diameter), 2 %.
 lbdem_deck_test(lbdem_disk_in_shear ${lbdem_decks}/in.disk_in_shear
   success PATTERNS "rotation check: PASS" VARS steps 30000)
+# The same disk as partially saturated cells, to the same 2 %.
+lbdem_deck_test(lbdem_disk_in_shear_psm ${lbdem_decks}/in.disk_in_shear
+  success PATTERNS "coupling psm" "rotation check: PASS" VARS steps 30000 method psm)
 
 # A neutrally buoyant sphere (D3Q19, d = 16 cells) at the centre of simple
 # shear turns at half the shear rate: d / H = 0.1, Re_p = gamma_dot r^2 / nu
@@ -278,6 +287,10 @@ lbdem_deck_test(lbdem_momentum_conservation ${lbdem_decks}/in.momentum_conservat
 # and gains -c_i f_in on each link, what the exchange hands the particle.
 lbdem_deck_test(lbdem_momentum_conservation_linear ${lbdem_decks}/in.momentum_conservation
   success PATTERNS "momentum check: PASS" VARS boundary linear)
+# Partially saturated cells: the solid term's momentum is what collect()
+# hands the particles, cell by cell, the fluid inside them included.
+lbdem_deck_test(lbdem_momentum_conservation_psm ${lbdem_decks}/in.momentum_conservation
+  success PATTERNS "coupling psm" "momentum check: PASS" VARS method psm)
 # Force averaging (the default) is exactly conservative once the half of the
 # newest load that it holds back is counted in transit (f_lb[13-15]).
 lbdem_deck_test(lbdem_momentum_conservation_force_average ${lbdem_decks}/in.momentum_conservation
@@ -367,6 +380,12 @@ lbdem_mpi_test(lbdem_mpi_dense_channel_x ${lbdem_decks}/in.mpi_dense_channel 2 1
 lbdem_mpi_test(lbdem_mpi_dense_channel_xy ${lbdem_decks}/in.mpi_dense_channel 2 2 1
   VARS coupling "exchange galilean particle_boundary halfway")
 lbdem_mpi_test(lbdem_mpi_dense_channel_linear_x ${lbdem_decks}/in.mpi_dense_channel 2 1 1)
+# Partially saturated cells: each rank covers its own cells of a disk on
+# the rank face (through the ghost atom), the owner sums the loads.
+lbdem_mpi_test(lbdem_mpi_dense_channel_psm_x ${lbdem_decks}/in.mpi_dense_channel 2 1 1
+  VARS method psm)
+lbdem_mpi_test(lbdem_mpi_dense_channel_psm_frame_y ${lbdem_decks}/in.mpi_dense_channel 1 2 1
+  VARS method psm frame 0.75)
 # The deck's moving lattice frame on 1 x 2 ranks: particles near the rank
 # face are ghosts from the other rank, images across the moving lattice's x
 # faces are the fix's own (measured 8.1e-13; 2.4e-4 with half-way links at

@@ -64,6 +64,10 @@ lbdem_deck_test(lbdem_run_split_inside_cycle ${restart_decks}/in.restart_channel
 # read on 2 (split along y, ghosts from the other rank).
 lbdem_restart_test(lbdem_restart_frame_1to1 "1;1" "1;1" 1e-12 VARS frame 6.25e-3)
 lbdem_restart_test(lbdem_restart_frame_1to2 "1;1" "1;2" 1e-9 VARS frame 6.25e-3)
+# Partially saturated cells: the checkpoint is the lattice alone (the cells'
+# weights follow from the restored particles), read on 1 and on 2 ranks.
+lbdem_restart_test(lbdem_restart_psm_1to1 "1;1" "1;1" 1e-12 VARS method psm)
+lbdem_restart_test(lbdem_restart_psm_1to2 "1;1" "1;2" 1e-9 VARS method psm)
 set_tests_properties(lbdem_restart_1to1 PROPERTIES FIXTURES_SETUP lbdem_checkpoint)
 
 lbdem_deck_test(lbdem_restart_checkpoint_every ${restart_decks}/in.restart_fluid_2d success PATTERNS
@@ -81,6 +85,9 @@ lbdem_deck_test(lbdem_bad_restart_step ${restart_decks}/in.restart_fluid_2d fail
 lbdem_deck_test(lbdem_bad_restart_frame ${restart_decks}/in.restart_fluid_2d failure PATTERNS
   "restart_from .*lbm_checkpoint.h5: the checkpoint's lattice moves at frame_velocity \\(0, 0, 0\\) m/s, but this deck gives \\(0.001, 0, 0\\) m/s: give the frame_velocity it was written with"
   VARS extra "restart_from ${checkpoint} frame_velocity 1e-3 0 0")
+lbdem_deck_test(lbdem_bad_restart_coupling ${restart_decks}/in.restart_fluid_2d failure PATTERNS
+  "restart_from .*lbm_checkpoint.h5: the checkpoint was written with coupling mbb, but this deck gives coupling psm: give the coupling it was written with"
+  VARS extra "restart_from ${checkpoint} coupling psm")
 lbdem_deck_test(lbdem_bad_restart_missing ${restart_decks}/in.restart_fluid_2d failure PATTERNS
   "restart_from none.h5: lbm::read_checkpoint: 'none.h5' does not exist"
   VARS extra "restart_from none.h5")
@@ -93,7 +100,7 @@ set_tests_properties(lbdem_restart_make_truncated PROPERTIES FIXTURES_REQUIRED l
 lbdem_deck_test(lbdem_bad_restart_truncated ${restart_decks}/in.restart_fluid_2d failure PATTERNS
   "restart_from .*truncated_checkpoint.h5: lbm::read_checkpoint: .* cannot be read \\(corrupt or truncated\\?\\): .*truncated file"
   VARS extra "restart_from ${truncated}")
-set_tests_properties(lbdem_bad_restart_size lbdem_bad_restart_step lbdem_bad_restart_frame PROPERTIES
+set_tests_properties(lbdem_bad_restart_size lbdem_bad_restart_step lbdem_bad_restart_frame lbdem_bad_restart_coupling PROPERTIES
                      FIXTURES_REQUIRED lbdem_checkpoint)
 set_tests_properties(lbdem_bad_restart_truncated PROPERTIES FIXTURES_REQUIRED lbdem_truncated)
 # A checkpoint with 200 kB zeroed in the middle of its populations (where

@@ -18,7 +18,9 @@
 // Moving boundaries (particles): flag the covered cells Obstacle, hand the
 // boundary links of the coming step to set_moving_links(), step, then read
 // each link's outgoing population (MovingLink::f_out) to compute the
-// momentum exchange (see momentum_exchange.h). Cell flag changes and
+// momentum exchange (see momentum_exchange.h). Or, with partially saturated
+// cells, leave every cell fluid and hand the cells particles overlap to
+// set_partial_cells() (PartialCell). Cell flag changes and
 // populations of single cells (for refilling uncovered cells) are exposed
 // through set_flag(), cell_moments(), read_cell() and write_cell().
 #pragma once
@@ -117,6 +119,24 @@ struct MovingLink {
   std::int64_t behind = -1;
 };
 
+// A partially saturated cell (Noble & Torczynski 1998): a fluid cell that
+// particles cover in part. The lattice collides it with the blended operator
+// of psm_collision.h instead of the fluid's own, from the particles'
+// weights summed over the particles s sharing the cell, B = sum_s B_s
+// (0 < B <= 1), and their velocities u_s at the cell centre through the
+// first two moments sum_s B_s u_s and sum_s B_s u_s u_s, which is all the
+// solid term needs. After step() it holds the cell's density and momentum
+// before the collision, from which the coupling takes each particle's share
+// of the force, B_s (sum_i f_i c_i - rho u_s) (psm_coupling.h).
+struct PartialCell {
+  std::int64_t cell;  // padded index of an interior fluid cell
+  double solid = 0.0;
+  std::array<double, 3> solid_velocity{0.0, 0.0, 0.0};
+  std::array<double, 6> solid_velocity2{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};  // xx yy zz xy xz yz
+  double rho = 1.0;
+  std::array<double, 3> momentum{0.0, 0.0, 0.0};
+};
+
 // Macroscopic fields of the interior cells, index x + nx * (y + ny * z).
 // Solid cells report rho = 1 and u = 0.
 struct Fields {
@@ -132,8 +152,9 @@ struct Fields {
 // was made (or reset_timings()): the collide-stream kernel, the ghost
 // exchange (periodic faces and, under MPI, messages to neighbouring blocks,
 // including the wait for them) and the wall and particle link passes.
+// The partially saturated cells' collision is counted apart (`partial`).
 struct StepTimings {
-  double kernel = 0.0, exchange = 0.0, links = 0.0;
+  double kernel = 0.0, exchange = 0.0, links = 0.0, partial = 0.0;
   long steps = 0;
 };
 
@@ -193,6 +214,11 @@ class Lattice {
 
   // Time stepping.
   virtual void set_moving_links(std::vector<MovingLink>* links) = 0;
+  // The partially saturated cells of the coming steps (nullptr: none), each
+  // cell once. They leave the fluid intervals and are collided from the
+  // list; they stay Fluid for everything else (walls, fields, mass). The
+  // list is read and written by every step() until it is replaced.
+  virtual void set_partial_cells(std::vector<PartialCell>* cells) = 0;
   virtual void step(long n = 1) = 0;
   virtual long time() const = 0;
   virtual const StepTimings& timings() const = 0;

@@ -107,15 +107,28 @@ struct CouplingStats {
   long trapped_cells = 0;    // fluid cells with no fluid neighbour, covered too
 };
 
-class ParticleCoupling {
+// What a driver needs of a particle-fluid coupling, whichever the method:
+// this one (bounce-back on the particles' links) or the partially saturated
+// cells of psm_coupling.h.
+class ResolvedCoupling {
+ public:
+  virtual ~ResolvedCoupling() = default;
+  // Before lattice.step(): the particles at their current positions and
+  // velocities. The loads of collect() refer to this list, in this order.
+  virtual void map(const std::vector<Particle>& particles) = 0;
+  // After lattice.step(): one load per particle passed to map().
+  virtual const std::vector<HydroLoad>& collect() = 0;
+};
+
+class ParticleCoupling final : public ResolvedCoupling {
  public:
   ParticleCoupling(Lattice& lattice, CouplingOptions options = {});
 
   // Steps 1 and 2 for the particles at their current positions and
   // velocities. The loads of collect() refer to this list, in this order.
-  void map(const std::vector<Particle>& particles);
+  void map(const std::vector<Particle>& particles) override;
   // Step 5, after lattice.step(): one load per particle passed to map().
-  const std::vector<HydroLoad>& collect();
+  const std::vector<HydroLoad>& collect() override;
 
   const CouplingStats& stats() const { return stats_; }
   const CouplingOptions& options() const { return options_; }

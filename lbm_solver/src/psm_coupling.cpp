@@ -1,0 +1,101 @@
+// PartiallySaturatedCoupling (psm_coupling.h): the cells each particle
+// overlaps, their weights, and the force and torque from the solid term.
+#include "lbm/psm_coupling.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lbm/psm_collision.h"
+#include "lbm/solid_fraction.h"
+#include "momentum_exchange.h"
+
+namespace lbm {
+
+PartiallySaturatedCoupling::PartiallySaturatedCoupling(Lattice& lattice)
+    : lattice_(lattice),
+      grid_(lattice.grid()),
+      dim_(lattice.config().stencil == Stencil::D2Q9 ? 2 : 3),
+      tau_(lattice.config().tau),
+      cell_slot_(std::size_t(lattice.grid().cells), -1) {}
+
+PartiallySaturatedCoupling::~PartiallySaturatedCoupling() {
+  // The lattice must not keep reading a list this object owned.
+  lattice_.set_partial_cells(nullptr);
+}
+
+void PartiallySaturatedCoupling::map(const std::vector<Particle>& particles) {
+  for (const PartialCell& pc : cells_) cell_slot_[std::size_t(pc.cell)] = -1;
+  cells_.clear();
+  cell_eps_.clear();
+  shares_.clear();
+  particles_ = particles;
+  stats_ = PartialCouplingStats{};
+  const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    const Particle& p = particles_[k];
+    // Interior cells the particle can reach: cell x spans [x, x + 1).
+    int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    for (int a = 0; a < dim_; ++a) {
+      lo[a] = std::max(int(std::floor(p.x[a] - p.radius)), 0);
+      hi[a] = std::min(int(std::floor(p.x[a] + p.radius)), n[a] - 1);
+    }
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x) {
+          const std::array<double, 3> arm{x + 0.5 - p.x[0], y + 0.5 - p.x[1], dim_ == 3 ? z + 0.5 - p.x[2] : 0.0};
+          const double eps = cell_solid_fraction(dim_, arm, p.radius);
+          if (eps <= 0.0) continue;
+          const std::int64_t c = grid_.index(x, y, z);
+          std::int32_t& slot = cell_slot_[std::size_t(c)];
+          if (slot < 0) {
+            slot = std::int32_t(cells_.size());
+            PartialCell pc;
+            pc.cell = c;
+            cells_.push_back(pc);
+            cell_eps_.push_back(0.0);
+          }
+          cell_eps_[std::size_t(slot)] += eps;
+          const std::array<double, 3> u{p.v[0] + p.omega[1] * arm[2] - p.omega[2] * arm[1],
+                                        p.v[1] + p.omega[2] * arm[0] - p.omega[0] * arm[2],
+                                        p.v[2] + p.omega[0] * arm[1] - p.omega[1] * arm[0]};
+          shares_.push_back({slot, std::int32_t(k), eps, u, arm});
+        }
+  }
+  // Weights: B of the cell's summed fraction, shared in proportion to eps_s.
+  std::vector<double> weight_per_eps(cells_.size());
+  for (std::size_t j = 0; j < cells_.size(); ++j) {
+    const double eps = std::min(cell_eps_[j], 1.0);
+    cells_[j].solid = psm_weight(eps, tau_);
+    weight_per_eps[j] = cells_[j].solid / cell_eps_[j];
+    stats_.solid_volume += eps;
+    if (eps >= 1.0) ++stats_.full_cells;
+  }
+  for (Share& s : shares_) {
+    s.eps *= weight_per_eps[std::size_t(s.cell)];  // now B_s
+    PartialCell& pc = cells_[std::size_t(s.cell)];
+    const std::array<double, 3>& u = s.velocity;
+    for (int a = 0; a < 3; ++a) pc.solid_velocity[std::size_t(a)] += s.eps * u[std::size_t(a)];
+    pc.solid_velocity2[0] += s.eps * u[0] * u[0];
+    pc.solid_velocity2[1] += s.eps * u[1] * u[1];
+    pc.solid_velocity2[2] += s.eps * u[2] * u[2];
+    pc.solid_velocity2[3] += s.eps * u[0] * u[1];
+    pc.solid_velocity2[4] += s.eps * u[0] * u[2];
+    pc.solid_velocity2[5] += s.eps * u[1] * u[2];
+  }
+  stats_.partial_cells = long(cells_.size());
+  lattice_.set_partial_cells(&cells_);
+}
+
+const std::vector<HydroLoad>& PartiallySaturatedCoupling::collect() {
+  loads_.assign(particles_.size(), HydroLoad{});
+  for (const Share& s : shares_) {
+    const PartialCell& pc = cells_[std::size_t(s.cell)];
+    std::array<double, 3> f;
+    for (int a = 0; a < 3; ++a)
+      f[std::size_t(a)] = s.eps * (pc.momentum[std::size_t(a)] - pc.rho * s.velocity[std::size_t(a)]);
+    add_load(loads_[std::size_t(s.particle)], s.arm.data(), f);
+  }
+  return loads_;
+}
+
+}  // namespace lbm
