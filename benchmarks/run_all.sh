@@ -44,3 +44,7 @@ run bench_stability_map --csv "$out/stability_map.csv"
 "$python" "$here/plot_stability_map.py" "$out/stability_map.csv" "$out/stability_map.png"
 uptime >> "$out/machine.txt"  # load during the run: these are timings
 echo "results in $out"
+# benchmarks/README.md's figures (and the other READMEs' generated blocks) from the stored results
+if [ "$out" = "$here/results" ]; then
+  "$python" "$root/scripts/write_generated_docs.py"
+fi

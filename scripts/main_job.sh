@@ -4,7 +4,9 @@
 # Table I parameters), 150000 LBM steps (22.5 million DEM steps, 15 % of the
 # paper's runs: long enough for the disks to gather in two bands). Writes
 # results/main/migration.png (particles over the velocity field, <|y_r|>(t),
-# P_f(t)), results/main/summary.txt and the raw run files. The lattice moves
+# P_f(t)), results/main/summary.txt and the raw run files; with the defaults
+# it stores the summary in examples/dense_channel/main_job_summary.txt and
+# writes the READMEs' figures from it. The lattice moves
 # with the disks at 0.55 U_max, as the full study runs this phi and Re_0
 # (validation/study/README.md, "The disks' speed, and the frame per phi").
 set -euo pipefail
@@ -14,3 +16,16 @@ out=results/main
 rm -rf "$out"
 LBDEM_FRAME=${LBDEM_FRAME:-0.55} bash examples/dense_channel/run_case.sh "$out" 0.1 12 40 "${LBDEM_MAIN_STEPS:-150000}" 1
 echo "main job: picture $out/migration.png, summary $out/summary.txt"
+# The main job with its defaults: its summary is stored and the READMEs'
+# figures of it are written from that (scripts/write_main_job_docs.py).
+if [ -z "${LBDEM_MAIN_STEPS:-}${LBDEM_FRAME:-}" ] && [ "${LBDEM_ENGINE:-liggghts}" = liggghts ]; then
+  stored=examples/dense_channel/main_job_summary.txt
+  commit=$(git rev-parse --short HEAD 2>/dev/null || echo "not recorded")
+  if [ -n "$(git status --porcelain -- lbm_solver fix_lbm_coupling examples/dense_channel/in.dense_channel \
+             examples/dense_channel/run_case.sh 2>/dev/null)" ]; then
+    commit="$commit with local changes"
+  fi
+  { cat "$out/summary.txt"; echo "run: $(date -u '+%Y-%m-%d %H:%M') UTC, commit $commit"; } > "$stored"
+  /usr/bin/python3 scripts/write_main_job_docs.py
+  echo "main job: summary stored in $stored, README figures written from it"
+fi

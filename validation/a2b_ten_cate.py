@@ -205,6 +205,7 @@ def run_variant(a, res, out, variant, oil, stored):
             t, gap, w = stored[0][(name, label)]
             wall = stored[1].get((name, label), float("nan"))
             common.RUN_SECONDS[0] += wall if wall == wall else 0.0
+            common.RUN_COMMITS.add("not recorded")    # the stored trajectories do not say
             origin = "; the stored trajectory of an earlier pass (1.6 ms samples)"
         else:
             _, wall = common.run_lbdem(a.lbdem, DECK, wd, dict(rho_f=rho, mu=mu, dt=dt, dx=dx, lub=lub,

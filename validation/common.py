@@ -28,6 +28,23 @@ class RunError(RuntimeError):
 
 
 RUN_SECONDS = [0.0]   # wall time of this case's lbdem runs, as measured when they ran
+RUN_COMMITS = set()   # the commits of the source the case's lbdem runs ran at (commit.txt per run)
+
+
+def source_commit():
+    """The commit of this checkout (LBDEM_COMMIT overrides it for an executable built elsewhere),
+    marked when the solver's sources differ from it."""
+    if os.environ.get("LBDEM_COMMIT"):
+        return os.environ["LBDEM_COMMIT"]
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    try:
+        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True,
+                                text=True).stdout.strip()
+        changed = subprocess.run(["git", "status", "--porcelain", "--", "lbm_solver", "fix_lbm_coupling"],
+                                 cwd=root, capture_output=True, text=True).stdout.strip()
+    except OSError:
+        return "not recorded"
+    return (commit + " with local changes" if changed else commit) if commit else "not recorded"
 
 
 def run_lbdem(lbdem, deck, workdir, variables, done_marker, reuse=False, timeout=None):
@@ -43,6 +60,8 @@ def run_lbdem(lbdem, deck, workdir, variables, done_marker, reuse=False, timeout
         text = open(log_path, errors="replace").read()
         wall_path = os.path.join(workdir, "wall_seconds.txt")
         if done_marker in text:
+            commit_path = os.path.join(workdir, "commit.txt")
+            RUN_COMMITS.add(open(commit_path).read().strip() if os.path.exists(commit_path) else "not recorded")
             if os.path.exists(wall_path):
                 wall = float(open(wall_path).read())
             else:                                 # older runs: LIGGGHTS' own loop times
@@ -72,6 +91,10 @@ def run_lbdem(lbdem, deck, workdir, variables, done_marker, reuse=False, timeout
             os.path.basename(deck), rc, workdir, errors[-1] if errors else "no completion line"))
     with open(os.path.join(workdir, "wall_seconds.txt"), "w") as f:
         f.write("%.2f\n" % wall)
+    commit = source_commit()
+    with open(os.path.join(workdir, "commit.txt"), "w") as f:
+        f.write(commit + "\n")
+    RUN_COMMITS.add(commit)
     RUN_SECONDS[0] += wall
     return text, wall
 
@@ -135,7 +158,7 @@ class Result:
     def write(self):
         d = dict(case=self.case, title=self.title, checks=self.checks, notes=self.notes,
                  figures=self.figures, wall_seconds=time.time() - self.t0,
-                 run_seconds=RUN_SECONDS[0],
+                 run_seconds=RUN_SECONDS[0], run_commits=sorted(RUN_COMMITS),
                  passed=decides_pass(self.checks))
         with open(os.path.join(self.dir, "result.json"), "w") as f:
             json.dump(d, f, indent=1)

@@ -4,7 +4,9 @@
 A case listed in `expected` whose result.json is missing (its script
 crashed) counts as FAIL. A file provenance.md in the report folder (which
 runs were made at which commit, when the cases were not all run in one
-pass) is put under the header.
+pass) is put under the header. The summary table names the commits each
+case's lbdem runs ran at (result.json's run_commits, which common.py records
+per run; "not recorded" for results written before it did).
 """
 import json
 import os
@@ -47,16 +49,21 @@ def main(out, mode, expected, wall):
           "comparison (\"agrees\" / \"differs\"), and regression bounds, whose tolerance was set "
           "after a measurement: they are listed apart at the end (\"within\" / \"outside\"); they "
           "catch changes and validate nothing.", ""]
+    L += ["Which commit ran which case: the last column of this table, from the commits each case's "
+          "lbdem runs recorded (\"not recorded\": results stored before the runs recorded it; the "
+          "provenance above gives those).", ""]
     L += ["| case | result | independent checks passed | consistency | against the paper (agree) | "
-          "regression bounds (within) | lbdem run time [s] |", "|---|---|---|---|---|---|---|"]
+          "regression bounds (within) | lbdem run time [s] | lbdem runs at commit |",
+          "|---|---|---|---|---|---|---|---|"]
     regression = []
     for c in cases:
         def tally(kind):
             mine = [ch for ch in c["checks"] if ch.get("kind", "independent") == kind]
             return "%d / %d" % (sum(ch["passed"] for ch in mine), len(mine)) if mine else "-"
-        L.append("| %s | **%s** | %s | %s | %s | %s | %.0f |" % (
+        L.append("| %s | **%s** | %s | %s | %s | %s | %.0f | %s |" % (
             c["title"], "PASS" if c["passed"] else "FAIL", tally("independent"), tally("consistency"),
-            tally("paper"), tally("regression"), c.get("run_seconds", 0)))
+            tally("paper"), tally("regression"), c.get("run_seconds", 0),
+            ", ".join(c.get("run_commits") or []) or "not recorded"))
         if not c["passed"]:
             failed.append(c["case"])
         regression += [(c["title"], ch) for ch in c["checks"] if ch.get("kind") == "regression"]

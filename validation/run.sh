@@ -13,7 +13,9 @@
 #   VALIDATION_REUSE=1     analyse the runs already in the report folder again
 #                          (a run whose log lacks its completion line is rerun)
 #   VALIDATION_REGRESSION_FAILS=1  a regression bound outside sets the exit status too
-# Prints PASS/FAIL per check and per case; exits 1 if anything failed.
+# Prints PASS/FAIL per check and per case; exits 1 if anything failed. A full
+# run into validation/report/ then writes the READMEs' generated blocks from
+# the stored results (scripts/write_generated_docs.py).
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(dirname "$here")"
@@ -40,4 +42,9 @@ done
 "$py" "$here/report.py" "$out" "$mode" "$(( $(date +%s) - start ))" "${cases[@]}"
 rc=$?
 echo "report: $out/report.md"
+# The stored report's figures in validation/README.md (and the other READMEs'
+# generated blocks), written again from the stored results.
+if [ "$out" = "$here/report" ]; then
+  "$py" "$root/scripts/write_generated_docs.py" || echo "validation: the READMEs' generated blocks could not be written" >&2
+fi
 exit $rc

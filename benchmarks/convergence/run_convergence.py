@@ -21,6 +21,7 @@ import argparse
 import concurrent.futures
 import math
 import os
+import subprocess
 import sys
 import types
 
@@ -178,3 +179,5 @@ def write(out, rows, re):
 
 if __name__ == "__main__":
     main()
+    if "--out" not in sys.argv:   # benchmarks/README.md's figures from the stored results
+        subprocess.call([sys.executable, os.path.join(TOP, "scripts", "write_generated_docs.py")])

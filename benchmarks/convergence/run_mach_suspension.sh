@@ -39,3 +39,5 @@ for r in rows:
                                               r["P_f_end"], r["yr_end"], r["wall_s"]))
 PY
 cat "$top/benchmarks/results/mach_suspension.md"
+# The READMEs' generated blocks, written again from the stored results.
+/usr/bin/python3 "$top/scripts/write_generated_docs.py"

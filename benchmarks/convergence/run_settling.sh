@@ -41,3 +41,5 @@ for r in rows:
                                               r["U_over_Uref"], r["error"], r["wall_s"]))
 PY
 cat "$top/benchmarks/results/settling_convergence.md"
+# The READMEs' generated blocks, written again from the stored results.
+/usr/bin/python3 "$top/scripts/write_generated_docs.py"

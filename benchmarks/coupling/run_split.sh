@@ -90,3 +90,5 @@ done
 
 /usr/bin/python3 "$here/split_report.py" "$csv" "$positions" > "$top/benchmarks/results/coupling_split.md"
 cat "$top/benchmarks/results/coupling_split.md"
+# The READMEs' generated blocks, written again from the stored results.
+/usr/bin/python3 "$top/scripts/write_generated_docs.py"

@@ -60,3 +60,5 @@ done
 
 /usr/bin/python3 "$here/engines_report.py" "$csv" > "$top/benchmarks/results/engines.md"
 cat "$top/benchmarks/results/engines.md"
+# The READMEs' generated blocks, written again from the stored results.
+/usr/bin/python3 "$top/scripts/write_generated_docs.py"

@@ -71,3 +71,5 @@ channel long_no_correction 0.10 40 1.1 bgk "$long" 1.0 "mass_correction 0"
 channel long_mass_correction 0.10 40 1.1 bgk "$long"
 /usr/bin/python3 "$here/stress_table.py" "$csv" > "$top/benchmarks/results/stress.md"
 cat "$top/benchmarks/results/stress.md"
+# The READMEs' generated blocks, written again from the stored results.
+/usr/bin/python3 "$top/scripts/write_generated_docs.py"

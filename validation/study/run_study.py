@@ -210,6 +210,9 @@ LBDEM_LAUNCH="srun" {sys.executable} {os.path.abspath(__file__)} --preset {prese
 
 
 PUBLISHED = ("report.md", "cases.csv", "fit.json")
+# Presets whose published reports validation/README.md and validation/study/README.md quote
+# (validation/write_readme_tables.py).
+DOCUMENTED = ("full", "full_lab", "full_frame075", "reduced")
 
 
 def publish(preset):
@@ -226,6 +229,8 @@ def publish(preset):
     for f in records:
         shutil.copy(os.path.join(src, "records", f), os.path.join(dst, "records"))
     print(f"published {len(files)} report files and {len(records)} records to {dst}")
+    if preset["name"] in DOCUMENTED:   # the READMEs' figures of these reports, written again from them
+        subprocess.call([sys.executable, os.path.join(TOP, "scripts", "write_generated_docs.py")])
 
 
 def main():
