@@ -127,13 +127,17 @@ class Result:
     #                validation
     #   paper        the reference paper's own values, shown beside the
     #                others as a comparison: reported, not part of the verdict
+    #   comparison   an independent reference applied to the coupling that
+    #                does not decide the case (the frame test: the bounce-back
+    #                coupling beside the partially saturated cells): reported,
+    #                not part of the verdict
     #   regression   a bound whose tolerance was set after a measurement (no
     #                error model gives it): it catches a change in the code's
     #                result and validates nothing; listed apart in the
     #                report, not part of the verdict
     # An independent or consistency check states its error model (where the
     # tolerance comes from) in its case script's docstring.
-    KINDS = ("independent", "consistency", "paper", "regression")
+    KINDS = ("independent", "consistency", "paper", "comparison", "regression")
 
     def check(self, name, measured, reference, tolerance, passed, detail="", kind="independent", model=""):
         """model: where the tolerance comes from (the error model), shown beside it."""
@@ -141,7 +145,8 @@ class Result:
         self.checks.append(dict(name=name, measured=measured, reference=reference,
                                 tolerance=tolerance, passed=bool(passed), detail=detail, kind=kind,
                                 model=model))
-        word = ("within" if passed else "OUTSIDE") if kind == "regression" else ("PASS" if passed else "FAIL")
+        word = ("within" if passed else "OUTSIDE") if kind == "regression" else \
+            ("agrees" if passed else "differs") if kind in ("paper", "comparison") else ("PASS" if passed else "FAIL")
         print("  %-7s %s: %s (reference %s [%s], tolerance %s) %s" % (
             word, name, measured, reference, kind, tolerance, detail))
         sys.stdout.flush()

@@ -41,12 +41,16 @@ def main(out, mode, expected, wall):
     if os.path.exists(provenance):
         L += [open(provenance).read().strip(), ""]
     kinds = {"independent": "independent", "consistency": "own result (consistency)",
-             "paper": "the paper (comparison)", "regression": "regression bound"}
+             "paper": "the paper (comparison)", "regression": "regression bound",
+             "comparison": "independent, another coupling (comparison)"}
     L += ["Each check says what its reference is. Two kinds decide a case's verdict: an independent "
           "reference (analytic, measured, another method's published result) and the code's own result "
           "by another route (a consistency check); each states the error model its tolerance comes "
-          "from. Two kinds do not: the paper's own values, which stand beside the others as a "
-          "comparison (\"agrees\" / \"differs\"), and regression bounds, whose tolerance was set "
+          "from. Three kinds do not: the paper's own values, which stand beside the others as a "
+          "comparison (\"agrees\" / \"differs\"); the same independent reference applied to the other "
+          "coupling where a case is decided by one of them (\"agrees\" / \"differs\": the frame test, "
+          "whose verdict is the partially saturated cells', shows the bounce-back coupling's result "
+          "beside it); and regression bounds, whose tolerance was set "
           "after a measurement: they are listed apart at the end (\"within\" / \"outside\"); they "
           "catch changes and validate nothing.", ""]
     L += ["Which commit ran which case: the last column of this table, from the commits each case's "
@@ -85,7 +89,7 @@ def main(out, mode, expected, wall):
             kind = ch.get("kind", "independent")
             if kind == "regression":
                 continue
-            verdict = ("agrees" if ch["passed"] else "differs") if kind == "paper" else \
+            verdict = ("agrees" if ch["passed"] else "differs") if kind in ("paper", "comparison") else \
                 ("PASS" if ch["passed"] else "**FAIL**")
             L.append(row(ch, verdict))
         n_reg = sum(ch.get("kind") == "regression" for ch in c["checks"])

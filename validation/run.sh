@@ -3,7 +3,7 @@
 #
 #   bash validation/run.sh [quick|full] [CASE...]
 #
-# CASE: a1_poiseuille a2_settling a3_lift a3_migration a3_independent (both modes),
+# CASE: a1_poiseuille a2_settling a3_lift a3_migration a3_independent frame_lift (both modes),
 # a2b_ten_cate (full).
 #
 # quick (default, about 1 min on one core) writes validation/report_quick/,
@@ -24,7 +24,7 @@ case "$mode" in quick|full) ;; *) echo "usage: $0 [quick|full] [case...]" >&2; e
 shift || true
 cases=("$@")
 if [ ${#cases[@]} -eq 0 ]; then
-  cases=(a1_poiseuille a2_settling a3_lift a3_migration a3_independent)
+  cases=(a1_poiseuille a2_settling a3_lift a3_migration a3_independent frame_lift)
   [ "$mode" = full ] && cases+=(a2b_ten_cate)     # full only: four runs of a closed box
 fi
 lbdem="${LBDEM:-$root/build/fix_lbm_coupling/lbdem}"

@@ -62,6 +62,7 @@ endfunction()
 #: lbdem_bad_restart_size | a checkpoint of another lattice size | restart_from
 #: lbdem_bad_restart_step | a checkpoint of another DEM step than the simulation | restart_from
 #: lbdem_bad_restart_frame | a checkpoint of another lattice frame | restart_from, frame_velocity
+#: lbdem_bad_restart_coupling | a checkpoint of the other coupling method | restart_from, coupling
 #: lbdem_bad_restart_missing | a checkpoint file that does not exist | restart_from
 #: lbdem_bad_restart_truncated | a truncated checkpoint file | restart_from
 #: lbdem_bad_restart_lbm_step | a checkpoint of another LBM step than the restart file | restart_from, read_restart

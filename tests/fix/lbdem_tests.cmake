@@ -383,9 +383,9 @@ lbdem_mpi_test(lbdem_mpi_dense_channel_linear_x ${lbdem_decks}/in.mpi_dense_chan
 # Partially saturated cells: each rank covers its own cells of a disk on
 # the rank face (through the ghost atom), the owner sums the loads.
 lbdem_mpi_test(lbdem_mpi_dense_channel_psm_x ${lbdem_decks}/in.mpi_dense_channel 2 1 1
-  VARS method psm)
+  VARS coupling "coupling psm")
 lbdem_mpi_test(lbdem_mpi_dense_channel_psm_frame_y ${lbdem_decks}/in.mpi_dense_channel 1 2 1
-  VARS method psm frame 0.75)
+  VARS coupling "coupling psm" frame 0.75)
 # The deck's moving lattice frame on 1 x 2 ranks: particles near the rank
 # face are ghosts from the other rank, images across the moving lattice's x
 # faces are the fix's own (measured 8.1e-13; 2.4e-4 with half-way links at
