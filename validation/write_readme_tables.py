@@ -29,9 +29,9 @@ import compare_reports  # noqa: E402  (standard library only)
 
 REPORT = os.path.join(HERE, "report")
 STUDY = os.path.join(HERE, "study")
-CASES = ["a1_poiseuille", "a2_settling", "a3_lift", "a3_migration", "a3_independent", "a2b_ten_cate"]
+CASES = ["a1_poiseuille", "a2_settling", "a3_lift", "a3_migration", "a3_independent", "a2b_ten_cate", "frame_lift"]
 SHORT = {"a1_poiseuille": "A1", "a2_settling": "A2", "a3_lift": "A3 lift", "a3_migration": "A3 migration",
-         "a3_independent": "A3 independent", "a2b_ten_cate": "A2b"}
+         "a3_independent": "A3 independent", "a2b_ten_cate": "A2b", "frame_lift": "Frame test"}
 
 
 # ---------------------------------------------------------------- reading
@@ -505,6 +505,22 @@ def frame_table(res):
     return "\n".join(L)
 
 
+def frame_methods(res):
+    """The frame test's table (frame_lift.py's first note) and its verdict."""
+    c = res["frame_lift"]
+    smooth = [ch for ch in c["checks"] if "straight line" in ch["name"]]
+    L = [c["notes"][0], ""]
+    for ch in smooth:
+        if ch["kind"] == "comparison":
+            word = "agrees" if ch["passed"] else "differs"
+        else:
+            word = "PASS" if ch["passed"] else "**FAIL**"
+        L.append("- %s, largest deviation of the co-moving C_L from a straight line over the cell, / |C_L|: "
+                 "%s (tolerance %s): %s" % (ch["name"].split(",")[0], ch["measured"], ch["tolerance"], word))
+    L.append("- verdict (decided by the partially saturated cells): %s" % verdict(res, "frame_lift"))
+    return "\n".join(L)
+
+
 def study_row(folder, name):
     return {r["case"]: r for r in read_csv(STUDY, folder, "cases.csv")}[name]
 
@@ -579,6 +595,7 @@ def files():
             "validation-a2b": a2b_block(res),
             "validation-a3-figures": a3_figures(res),
             "validation-frame": frame_table(res),
+            "validation-frame-methods": frame_methods(res),
             "validation-frame-suspension": frame_suspension(),
             "validation-regression": regression_table(res),
             "validation-results": results_table(res),

@@ -25,36 +25,59 @@ namespace lbm {
 
 template <class L, class R, class Fluid>
 struct PartiallySaturated {
+  // In +/- pairs of directions, as the fluid collisions: each pair shares
+  // c_i . u and c_i . (sum B_s u_s), and the equilibria of i and -i are the
+  // symmetric part plus and minus the antisymmetric one. A fully covered
+  // cell (B = 1, most cells of a particle) needs no fluid collision at all.
   [[gnu::always_inline]] static inline void collide(R g[], const CollisionParams<R>& p, PartialCell& cell) {
     R drho, j[3];
     shifted_moments<L, R>(g, drho, j);
     const R rho = R(1) + drho;
     const R u[3] = {j[0] / rho, j[1] / rho, j[2] / rho};
-    R fluid[L::Q];
-#pragma GCC unroll 32
-    for (int i = 0; i < L::Q; ++i) fluid[i] = g[i];
-    Fluid::collide(fluid, p);
-
     const R b = R(cell.solid);
+    R blend[L::Q];  // (1 - B) Omega^f_i
+    if (cell.solid < 1.0) {
+      R fluid[L::Q];
+#pragma GCC unroll 32
+      for (int i = 0; i < L::Q; ++i) fluid[i] = g[i];
+      Fluid::collide(fluid, p);
+#pragma GCC unroll 32
+      for (int i = 0; i < L::Q; ++i) blend[i] = (R(1) - b) * (fluid[i] - g[i]);
+    } else {
+#pragma GCC unroll 32
+      for (int i = 0; i < L::Q; ++i) blend[i] = R(0);
+    }
     const R m1[3] = {R(cell.solid_velocity[0]), R(cell.solid_velocity[1]), R(cell.solid_velocity[2])};
     const auto& s2 = cell.solid_velocity2;
     const R m2[6] = {R(s2[0]), R(s2[1]), R(s2[2]), R(s2[3]), R(s2[4]), R(s2[5])};
     const R trace = m2[0] + m2[1] + m2[2];
-    R out[L::Q];
+    const R uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    // Rest direction: its own opposite, symmetric parts only.
+    {
+      const R w = R(L::w[0]);
+      const R eq = w * drho + w * rho * (R(-1.5) * uu);
+      const R solid_eq = w * (b * drho + rho * (R(-1.5) * trace));
+      g[0] = g[0] + blend[0] + b * (g[0] - eq - g[0]) + solid_eq;
+    }
 #pragma GCC unroll 32
-    for (int i = 0; i < L::Q; ++i) {
-      const int o = opposite(i);
+    for (int i = 1; i < L::Q; i += 2) {
       const R cx = R(L::c[i][0]), cy = R(L::c[i][1]), cz = R(L::c[i][2]);
-      // sum_s B_s g^eq_i(rho, u_s), from the two moments of the solid velocities.
+      const R w = R(L::w[i]);
+      const R cu = cx * u[0] + cy * u[1] + cz * u[2];
+      const R eq_sym = w * drho + w * rho * (R(4.5) * cu * cu - R(1.5) * uu);
+      const R eq_anti = w * rho * R(3) * cu;
+      // sum_s B_s g^eq(rho, u_s) along +-c_i, from the moments of the solid velocities.
       const R cm1 = cx * m1[0] + cy * m1[1] + cz * m1[2];
       const R cm2c = cx * cx * m2[0] + cy * cy * m2[1] + cz * cz * m2[2] +
                      R(2) * (cx * cy * m2[3] + cx * cz * m2[4] + cy * cz * m2[5]);
-      const R solid_eq = R(L::w[i]) * (b * drho + rho * (R(3) * cm1 + R(4.5) * cm2c - R(1.5) * trace));
-      const R neq_opposite = g[o] - shifted_equilibrium<L, R>(o, drho, u);
-      out[i] = g[i] + (R(1) - b) * (fluid[i] - g[i]) + b * (neq_opposite - g[i]) + solid_eq;
+      const R solid_sym = w * (b * drho + rho * (R(4.5) * cm2c - R(1.5) * trace));
+      const R solid_anti = w * rho * R(3) * cm1;
+      const R gi = g[i], go = g[i + 1];
+      // f_-i - f^eq_-i(rho, u) bounced into i, and the reverse.
+      const R neq_into_i = go - (eq_sym - eq_anti), neq_into_o = gi - (eq_sym + eq_anti);
+      g[i] = gi + blend[i] + b * (neq_into_i - gi) + solid_sym + solid_anti;
+      g[i + 1] = go + blend[i + 1] + b * (neq_into_o - go) + solid_sym - solid_anti;
     }
-#pragma GCC unroll 32
-    for (int i = 0; i < L::Q; ++i) g[i] = out[i];
     cell.rho = double(rho);
     for (int a = 0; a < 3; ++a) cell.momentum[std::size_t(a)] = double(j[a]);
   }
