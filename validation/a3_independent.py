@@ -114,6 +114,9 @@ Checks:
   the rise they state (more than 0.05 from the lowest to the highest Re, a
   tenth of theirs) and their range beside this case's result and the
   reference's.
+Full mode also runs the three Re by the partially saturated cells (fix
+lb/mbb coupling psm) in the laboratory frame, d = 12, against the same
+reference with the same tolerance.
 """
 import csv
 import json
@@ -154,6 +157,7 @@ U_MAX = 0.06                 # lattice U_max of every run (Mach 0.10)
 WINDOW, EPS = 20000, 2e-4
 FRAME = 0.7
 GALILEAN = (("exchange", "galilean"), ("boundary", "linear"), ("frame", FRAME))
+PSM = (("method", "psm"),)   # partially saturated cells, laboratory frame
 
 
 def tau_for(Re0, Dc):
@@ -208,6 +212,7 @@ def main():
                  ("paper's coupling, laboratory frame", 12, PAN[1]["Re0"], 40, 1.0, (), ()),
                  ("channel 1.25 D", 12, PAN[1]["Re0"], 40, 1.25, GALILEAN, ()),
                  ("channel 2 D", 12, PAN[1]["Re0"], 40, 2.0, GALILEAN, ())]
+        jobs += [("psm", 12, c["Re0"], 40, 1.0, PSM, ()) for c in PAN]
 
     def one(job):
         kind, d, Re0, y0, Lx, coupling, extra = job
@@ -269,6 +274,23 @@ def main():
                       "%.2f - %.2f" % PAPER_RANGE, "0.05", inside, kind="paper")
         else:
             res.fail("d = %d: change of r/R with Re" % d, "no converged run at the lowest or highest Re")
+    # The partially saturated cells (coupling psm) in the laboratory frame:
+    # the same reference and error model (their frame term, measured in
+    # frame_lift.py, is below the bounce-back coupling's).
+    for c in PAN if a.mode == "full" else []:
+        r = results.get(("psm", 12, round(c["Re0"], 2)))
+        if not r or not r["conv"]:
+            res.fail("psm, d = 12, Re = %.2f: r/R against Pan & Glowinski" % c["Re0"], "no converged run")
+            continue
+        res.check("psm (partially saturated cells, laboratory frame), d = 12, Re = %.2f: r/R against Pan & "
+                  "Glowinski 2002" % c["Re0"], "%.4f (y/D %.4f)" % (r["rR"], r["y"]),
+                  "%.4f (y/W %.4f)" % (c["rR"], c["y_eq"]), "%g" % TOL, abs(r["rR"] - c["rR"]) < TOL,
+                  "difference %+.4f; bounce-back coupling at frame %.1f: %s; %.0f s" % (
+                      r["rR"] - c["rR"], FRAME,
+                      "%+.4f" % (results[("main", 12, round(c["Re0"], 2))]["rR"] - c["rR"])
+                      if ("main", 12, round(c["Re0"], 2)) in results else "-", r["wall"]),
+                  model="as the bounce-back coupling's at d = 12: reference 0.004 + resolution 0.006 + frame "
+                        "0.004 + Mach 0.002 + Re 0.001, rounded up")
     m, p = results.get(("mirror", 12, round(PAN[1]["Re0"], 2))), results.get(("main", 12, round(PAN[1]["Re0"], 2)))
     if m and p and m["conv"] and p["conv"]:
         res.check("mirror release y0 = 0.6 D against 0.4 D (d = 12, Re = %.2f): r/R, opposite sides" % PAN[1]["Re0"],

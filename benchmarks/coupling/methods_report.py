@@ -6,6 +6,7 @@ at each phi, from runs made one after the other.
 
     /usr/bin/python3 benchmarks/coupling/methods_report.py CSV MD MACHINE"""
 import csv
+import os
 import sys
 import time
 
@@ -15,7 +16,9 @@ L = ["# The two couplings' cost per LBM step", "",
      "Written by `benchmarks/coupling/run_methods.sh` on %s, %s. The paper's channel (500 x 100, d = 12, "
      "Re_0 = 40, lambda = 150, frame 0.75 U_max, fixed sub-cycle, one thread), seed 1, from the same "
      "packing for both couplings. mbb: exchange galilean particle_boundary linear (the deck's default); "
-     "psm: partially saturated cells." % (time.strftime("%Y-%m-%d", time.gmtime()), machine), "",
+     "psm: partially saturated cells. Load average when the report was written: %.2f (on %d cores; other "
+     "work on the machine slows both couplings alike, the ratios less than the times)." % (
+         time.strftime("%Y-%m-%d", time.gmtime()), machine, os.getloadavg()[0], os.cpu_count() or 1), "",
      "| coupling | phi | LBM steps | wall [s] | ms per LBM step | kernel % | links % | mapping % | forces % | "
      "lubrication % | DEM and rest % |", "|---|---|---|---|---|---|---|---|---|---|---|"]
 per_step = {}

@@ -166,21 +166,26 @@ class LatticeImpl final : public Lattice {
 
   // partial_mask_ marks the listed cells (1), so that the intervals skip
   // them; only the rows where a cell joined or left the list are rebuilt.
+  [[noreturn]] static void throw_not_partial(std::int64_t cell) {
+    throw std::invalid_argument("lbm::Lattice::set_partial_cells: cell " + std::to_string(cell) +
+                                " is not an interior fluid cell");
+  }
   void set_partial_cells(std::vector<PartialCell>* cells) override {
     constexpr std::uint8_t kListed = 1, kListedAgain = 2;
     if (cells)
       for (const PartialCell& pc : *cells) {
-        int x, y, z;
-        grid_.coords(pc.cell, x, y, z);
-        if (pc.cell < 0 || pc.cell >= grid_.cells || !grid_.interior(x, y, z) ||
-            flags_[std::size_t(pc.cell)] != CellFlag::Fluid)
-          throw std::invalid_argument("lbm::Lattice::set_partial_cells: cell " + std::to_string(pc.cell) +
-                                      " is not an interior fluid cell");
+        if (pc.cell < 0 || pc.cell >= grid_.cells || flags_[std::size_t(pc.cell)] != CellFlag::Fluid)
+          throw_not_partial(pc.cell);
         std::uint8_t& m = partial_mask_[std::size_t(pc.cell)];
         if (m == kListedAgain)
           throw std::invalid_argument("lbm::Lattice::set_partial_cells: cell " + std::to_string(pc.cell) +
                                       " is listed twice");
-        if (m == 0) mark_row_dirty(y, z);
+        if (m == 0) {  // new in the list: checked and its row marked (a cell kept was checked before)
+          int x, y, z;
+          grid_.coords(pc.cell, x, y, z);
+          if (!grid_.interior(x, y, z)) throw_not_partial(pc.cell);
+          mark_row_dirty(y, z);
+        }
         m = kListedAgain;
       }
     for (std::int64_t c : partial_marked_) {

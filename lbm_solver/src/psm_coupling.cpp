@@ -62,11 +62,11 @@ void PartiallySaturatedCoupling::map(const std::vector<Particle>& particles) {
         }
   }
   // Weights: B of the cell's summed fraction, shared in proportion to eps_s.
-  std::vector<double> weight_per_eps(cells_.size());
+  std::vector<double>& weight_per_eps = cell_eps_;  // turned into B / eps in place
   for (std::size_t j = 0; j < cells_.size(); ++j) {
     const double eps = std::min(cell_eps_[j], 1.0);
     cells_[j].solid = psm_weight(eps, tau_);
-    weight_per_eps[j] = cells_[j].solid / cell_eps_[j];
+    weight_per_eps[j] = cells_[j].solid / cell_eps_[j];  // reads eps_j, then replaces it
     stats_.solid_volume += eps;
     if (eps >= 1.0) ++stats_.full_cells;
   }

@@ -58,12 +58,7 @@ const GaussRule& gauss_rule(int points) {
 
 }  // namespace
 
-double cell_solid_fraction(int dim, const std::array<double, 3>& d, double radius, int gauss_points) {
-  const double dist2 = d[0] * d[0] + d[1] * d[1] + (dim == 3 ? d[2] * d[2] : 0.0);
-  const double half_diagonal = dim == 3 ? 0.8660254037844386 : 0.7071067811865476;
-  const double outer = radius + half_diagonal, inner = radius - half_diagonal;
-  if (dist2 >= outer * outer) return 0.0;
-  if (inner > 0.0 && dist2 <= inner * inner) return 1.0;
+double cut_cell_solid_fraction(int dim, const std::array<double, 3>& d, double radius, int gauss_points) {
   const double r2 = radius * radius;
   if (dim == 2) return std::clamp(square_area(d[0], d[1], r2), 0.0, 1.0);
   // The section's area A(z) is smooth except where the section's circle

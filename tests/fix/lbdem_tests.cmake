@@ -268,6 +268,13 @@ lbdem_deck_test(lbdem_disk_in_shear_psm ${lbdem_decks}/in.disk_in_shear
 lbdem_deck_test(lbdem_sphere_in_shear ${lbdem_decks}/in.sphere_in_shear success PATTERNS
   "init_flow couette: the fluid starts with the linear profile between the y walls"
   "torque check: PASS" "rotation check: PASS" "wall speed check: PASS")
+# The same sphere as partially saturated cells at tau = 1: the weight
+# B(eps, tau) lets the fluid into the surface cells the more, the larger
+# tau - 1/2, and at the deck's tau = 2 the held torque is 0.83 of the
+# Stokes value (0.98 at tau = 1; fix_lb_mbb.md, "Partially saturated
+# cells"). The same checks and tolerances.
+lbdem_deck_test(lbdem_sphere_in_shear_psm ${lbdem_decks}/in.sphere_in_shear success PATTERNS
+  "coupling psm" "torque check: PASS" "rotation check: PASS" "wall speed check: PASS" VARS method psm tau 1.0)
 
 # Two disks at rest in fluid at rest, 0.25 cell apart (examples/two_disks):
 # no force between them. With the plain momentum exchange the missing links
@@ -409,6 +416,8 @@ endfunction()
 lbdem_engines_agree_test(lbdem_engines_agree_dense_channel ${lbdem_decks}/in.mpi_dense_channel)
 lbdem_engines_agree_test(lbdem_engines_agree_box_3d ${lbdem_decks}/in.mpi_box_3d)
 lbdem_mpi_test(lbdem_mpi_box_3d_xz ${lbdem_decks}/in.mpi_box_3d 2 1 2)
+# Spheres as partially saturated cells across rank faces in x and z.
+lbdem_mpi_test(lbdem_mpi_box_3d_psm_xz ${lbdem_decks}/in.mpi_box_3d 2 1 2 VARS method psm)
 
 # threads 2 against threads 1: the same numbers exactly (the fluid loops
 # share cells, the links' particles are dealt out in contiguous ranges and
@@ -427,6 +436,9 @@ lbdem_threads_test(lbdem_threads_dense_channel ${lbdem_decks}/in.mpi_dense_chann
 lbdem_threads_test(lbdem_threads_dense_channel_halfway ${lbdem_decks}/in.mpi_dense_channel
   VARS coupling "exchange standard particle_boundary halfway refill eq_neq")
 lbdem_threads_test(lbdem_threads_box_3d ${lbdem_decks}/in.mpi_box_3d)
+# Partially saturated cells: the cell list is split over the threads.
+lbdem_threads_test(lbdem_threads_dense_channel_psm ${lbdem_decks}/in.mpi_dense_channel
+  VARS coupling "coupling psm")
 
 # Two disks pass each other in shear and part again (the reference pressure
 # across unresolved gaps; without it they are pulled together and blow up).

@@ -20,7 +20,19 @@ namespace lbm {
 
 inline constexpr int kSolidFractionGaussPoints = 4;
 
-double cell_solid_fraction(int dim, const std::array<double, 3>& d, double radius,
-                           int gauss_points = 0);  // 3D, 2 to 6; 0: kSolidFractionGaussPoints
+// The fraction of a cell the surface cuts (out of line: the quadrature).
+double cut_cell_solid_fraction(int dim, const std::array<double, 3>& d, double radius, int gauss_points);
+
+// Inline, so that the mapping's loop over a particle's box decides the
+// many empty and full cells without a call.
+inline double cell_solid_fraction(int dim, const std::array<double, 3>& d, double radius,
+                                  int gauss_points = 0) {  // 3D, 2 to 6; 0: kSolidFractionGaussPoints
+  const double dist2 = d[0] * d[0] + d[1] * d[1] + (dim == 3 ? d[2] * d[2] : 0.0);
+  const double half_diagonal = dim == 3 ? 0.8660254037844386 : 0.7071067811865476;
+  const double outer = radius + half_diagonal, inner = radius - half_diagonal;
+  if (dist2 >= outer * outer) return 0.0;
+  if (inner > 0.0 && dist2 <= inner * inner) return 1.0;
+  return cut_cell_solid_fraction(dim, d, radius, gauss_points);
+}
 
 }  // namespace lbm
