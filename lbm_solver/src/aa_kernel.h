@@ -75,26 +75,33 @@ template <class L, class R, class Coll, bool Odd>
   }
 }
 
-// The same step for cells given one by one, each with its own record
-// (partially saturated cells: psm_collision.h). The cells are independent
-// as in an interval, and disjoint from the intervals' cells.
-template <class L, class R, class CellColl, bool Odd, class Cell>
-void aa_cell_list(R* __restrict pops, std::int64_t stride, const std::int64_t* offset, std::vector<Cell>& cells,
-                  const CollisionParams<R>& params, [[maybe_unused]] int threads) {
+// The same step over runs of consecutive partially saturated cells, each
+// cell k of a run with its own entry first + k of the cell arrays
+// (partial_cells.h; psm_collision.h). The cells are independent as in an
+// interval, and disjoint from the intervals' cells.
+template <class L, class R, class CellColl, bool Odd, class Run, class View>
+void aa_partial_runs(R* __restrict pops, std::int64_t stride, const std::int64_t* offset, const std::vector<Run>& runs,
+                     const CollisionParams<R>& params, const View& view, [[maybe_unused]] int threads) {
   constexpr int Q = L::Q;
-  const std::int64_t n = std::int64_t(cells.size());
+  const std::int64_t n = std::int64_t(runs.size());
   const CollisionParams<R> p = params;
-#pragma omp parallel for schedule(static) num_threads(threads) if (n > 4096)
-  for (std::int64_t k = 0; k < n; ++k) {
+  const View v = view;
+#pragma omp parallel for schedule(static) num_threads(threads) if (n > 512)
+  for (std::int64_t r = 0; r < n; ++r) {
     const R* rd[Q];
     R* wr[Q];
-    aa_slots<L, R, Odd>(pops, stride, offset, cells[std::size_t(k)].cell, rd, wr);
-    R g[Q];
+    aa_slots<L, R, Odd>(pops, stride, offset, runs[std::size_t(r)].start, rd, wr);
+    const std::int64_t first = runs[std::size_t(r)].first;
+    const int length = runs[std::size_t(r)].length;
+#pragma GCC ivdep
+    for (int x = 0; x < length; ++x) {
+      R g[Q];
 #pragma GCC unroll 32
-    for (int i = 0; i < Q; ++i) g[i] = *rd[i];
-    CellColl::collide(g, p, cells[std::size_t(k)]);
+      for (int i = 0; i < Q; ++i) g[i] = rd[i][x];
+      CellColl::collide(g, p, v, first + x);
 #pragma GCC unroll 32
-    for (int i = 0; i < Q; ++i) *wr[i] = g[i];
+      for (int i = 0; i < Q; ++i) wr[i][x] = g[i];
+    }
   }
 }
 

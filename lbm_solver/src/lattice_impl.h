@@ -26,6 +26,7 @@
 #include "lbm/padded_grid.h"
 #include "lbm/psm_collision.h"
 #include "ghost_exchange.h"
+#include "partial_cells.h"
 #include "watchdog.h"
 
 namespace lbm::detail {
@@ -203,6 +204,7 @@ class LatticeImpl final : public Lattice {
         partial_marked_.push_back(pc.cell);
       }
     partial_ = cells;
+    if (cells) partial_arrays_.build_runs(*cells);
   }
 
   void step(long n) override {
@@ -223,8 +225,10 @@ class LatticeImpl final : public Lattice {
       else run_kernel<true>();
       const Clock::time_point t_partial = Clock::now();
       if (partial_ && !partial_->empty()) {
+        partial_arrays_.load(*partial_);
         if (time_ % 2 == 0) run_partial_kernel<false>();
         else run_partial_kernel<true>();
+        partial_arrays_.store(*partial_);
       }
       const Clock::time_point t1 = Clock::now();
       if (time_ % 2 == 0) exchange_.fill_ghost_slots(pops_.get(), grid_.stride);
@@ -398,8 +402,9 @@ class LatticeImpl final : public Lattice {
   }
   template <class Coll, bool Odd>
   void partial_kernel() {
-    aa_cell_list<L, R, PartiallySaturated<L, R, Coll>, Odd>(pops_.get(), grid_.stride, offset_, *partial_,
-                                                            params_, threads_);
+    aa_partial_runs<L, R, PartiallySaturated<L, R, Coll>, Odd>(pops_.get(), grid_.stride, offset_,
+                                                               partial_arrays_.runs(), params_,
+                                                               partial_arrays_.view(), threads_);
   }
   template <class Coll, bool Odd>
   void kernel() {
@@ -464,6 +469,7 @@ class LatticeImpl final : public Lattice {
   std::vector<PartialCell>* partial_ = nullptr;
   std::vector<std::uint8_t> partial_mask_;  // 1 for the cells of *partial_
   std::vector<std::int64_t> partial_marked_;
+  PartialCellArrays<R> partial_arrays_;
   CollisionParams<R> params_{};
   bool forced_ = false;
   bool geometry_dirty_ = true;

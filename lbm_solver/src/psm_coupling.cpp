@@ -31,6 +31,8 @@ void PartiallySaturatedCoupling::map(const std::vector<Particle>& particles) {
   particles_ = particles;
   stats_ = PartialCouplingStats{};
   const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
+  row_lo_.assign(std::size_t(grid_.ny) * std::size_t(grid_.nz), n[0]);
+  row_hi_.assign(row_lo_.size(), -1);
   for (std::size_t k = 0; k < particles_.size(); ++k) {
     const Particle& p = particles_[k];
     // Interior cells the particle can reach: cell x spans [x, x + 1).
@@ -40,7 +42,10 @@ void PartiallySaturatedCoupling::map(const std::vector<Particle>& particles) {
       hi[a] = std::min(int(std::floor(p.x[a] + p.radius)), n[a] - 1);
     }
     for (int z = lo[2]; z <= hi[2]; ++z)
-      for (int y = lo[1]; y <= hi[1]; ++y)
+      for (int y = lo[1]; y <= hi[1]; ++y) {
+        const std::size_t row = std::size_t(y) + std::size_t(grid_.ny) * std::size_t(z);
+        row_lo_[row] = std::min(row_lo_[row], lo[0]);
+        row_hi_[row] = std::max(row_hi_[row], hi[0]);
         for (int x = lo[0]; x <= hi[0]; ++x) {
           const std::array<double, 3> arm{x + 0.5 - p.x[0], y + 0.5 - p.x[1], dim_ == 3 ? z + 0.5 - p.x[2] : 0.0};
           const double eps = cell_solid_fraction(dim_, arm, p.radius);
@@ -60,7 +65,9 @@ void PartiallySaturatedCoupling::map(const std::vector<Particle>& particles) {
                                         p.v[2] + p.omega[0] * arm[1] - p.omega[1] * arm[0]};
           shares_.push_back({slot, std::int32_t(k), eps, u, arm});
         }
+      }
   }
+  sort_cells_by_index();
   // Weights: B of the cell's summed fraction, shared in proportion to eps_s.
   std::vector<double>& weight_per_eps = cell_eps_;  // turned into B / eps in place
   for (std::size_t j = 0; j < cells_.size(); ++j) {
@@ -84,6 +91,32 @@ void PartiallySaturatedCoupling::map(const std::vector<Particle>& particles) {
   }
   stats_.partial_cells = long(cells_.size());
   lattice_.set_partial_cells(&cells_);
+}
+
+// The cells in padded-index order, found row by row between the leftmost
+// and rightmost cell any particle reached in the row: the lattice then
+// sweeps a particle's cells of one row as one run (partial_cells.h).
+void PartiallySaturatedCoupling::sort_cells_by_index() {
+  order_.clear();
+  for (std::size_t row = 0; row < row_lo_.size(); ++row) {
+    if (row_hi_[row] < row_lo_[row]) continue;
+    const std::int64_t base = grid_.index(0, int(row % std::size_t(grid_.ny)), int(row / std::size_t(grid_.ny)));
+    for (int x = row_lo_[row]; x <= row_hi_[row]; ++x) {
+      const std::int32_t slot = cell_slot_[std::size_t(base + x)];
+      if (slot >= 0) order_.push_back(slot);
+    }
+  }
+  sorted_cells_.resize(cells_.size());
+  sorted_eps_.resize(cells_.size());
+  for (std::size_t k = 0; k < order_.size(); ++k) {
+    const std::size_t old = std::size_t(order_[k]);
+    sorted_cells_[k] = cells_[old];
+    sorted_eps_[k] = cell_eps_[old];
+    cell_slot_[std::size_t(cells_[old].cell)] = std::int32_t(k);
+  }
+  for (Share& s : shares_) s.cell = cell_slot_[std::size_t(cells_[std::size_t(s.cell)].cell)];
+  cells_.swap(sorted_cells_);
+  cell_eps_.swap(sorted_eps_);
 }
 
 const std::vector<HydroLoad>& PartiallySaturatedCoupling::collect() {

@@ -21,43 +21,53 @@
 #include "lbm/equilibrium.h"
 #include "lbm/lattice.h"
 
+#include <cstdint>
+
 namespace lbm {
+
+// The partially saturated cells of a step as arrays, one entry per cell
+// (the lattice's copy of its PartialCell list, in list order): the kernel
+// runs over consecutive cells with unit-stride loads and stores, so it
+// vectorises as the fluid kernel does.
+template <class R>
+struct PartialCellView {
+  const R* solid;      // B
+  const R* u1[3];      // sum_s B_s u_s
+  const R* u2[6];      // sum_s B_s u_s u_s: xx yy zz xy xz yz
+  R* rho;              // out: density before the collision
+  R* j[3];             // out: sum_i f_i c_i before the collision
+};
 
 template <class L, class R, class Fluid>
 struct PartiallySaturated {
   // In +/- pairs of directions, as the fluid collisions: each pair shares
   // c_i . u and c_i . (sum B_s u_s), and the equilibria of i and -i are the
-  // symmetric part plus and minus the antisymmetric one. A fully covered
-  // cell (B = 1, most cells of a particle) needs no fluid collision at all.
-  [[gnu::always_inline]] static inline void collide(R g[], const CollisionParams<R>& p, PartialCell& cell) {
+  // symmetric part plus and minus the antisymmetric one. The fluid collision
+  // runs for every cell, weighted by 1 - B (zero in a fully covered one):
+  // no branch, so consecutive cells vectorise.
+  [[gnu::always_inline]] static inline void collide(R g[], const CollisionParams<R>& p, const PartialCellView<R>& v,
+                                                    std::int64_t k) {
     R drho, j[3];
     shifted_moments<L, R>(g, drho, j);
     const R rho = R(1) + drho;
-    const R u[3] = {j[0] / rho, j[1] / rho, j[2] / rho};
-    const R b = R(cell.solid);
-    R blend[L::Q];  // (1 - B) Omega^f_i
-    if (cell.solid < 1.0) {
-      R fluid[L::Q];
+    const R inv_rho = R(1) / rho;
+    const R u[3] = {j[0] * inv_rho, j[1] * inv_rho, j[2] * inv_rho};
+    const R b = v.solid[k];
+    R fluid[L::Q];
 #pragma GCC unroll 32
-      for (int i = 0; i < L::Q; ++i) fluid[i] = g[i];
-      Fluid::collide(fluid, p);
-#pragma GCC unroll 32
-      for (int i = 0; i < L::Q; ++i) blend[i] = (R(1) - b) * (fluid[i] - g[i]);
-    } else {
-#pragma GCC unroll 32
-      for (int i = 0; i < L::Q; ++i) blend[i] = R(0);
-    }
-    const R m1[3] = {R(cell.solid_velocity[0]), R(cell.solid_velocity[1]), R(cell.solid_velocity[2])};
-    const auto& s2 = cell.solid_velocity2;
-    const R m2[6] = {R(s2[0]), R(s2[1]), R(s2[2]), R(s2[3]), R(s2[4]), R(s2[5])};
+    for (int i = 0; i < L::Q; ++i) fluid[i] = g[i];
+    Fluid::collide(fluid, p);
+    const R m1[3] = {v.u1[0][k], v.u1[1][k], v.u1[2][k]};
+    const R m2[6] = {v.u2[0][k], v.u2[1][k], v.u2[2][k], v.u2[3][k], v.u2[4][k], v.u2[5][k]};
     const R trace = m2[0] + m2[1] + m2[2];
     const R uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    const R keep = R(1) - b;
     // Rest direction: its own opposite, symmetric parts only.
     {
       const R w = R(L::w[0]);
       const R eq = w * drho + w * rho * (R(-1.5) * uu);
       const R solid_eq = w * (b * drho + rho * (R(-1.5) * trace));
-      g[0] = g[0] + blend[0] + b * (g[0] - eq - g[0]) + solid_eq;
+      g[0] = g[0] + keep * (fluid[0] - g[0]) - b * eq + solid_eq;
     }
 #pragma GCC unroll 32
     for (int i = 1; i < L::Q; i += 2) {
@@ -75,9 +85,25 @@ struct PartiallySaturated {
       const R gi = g[i], go = g[i + 1];
       // f_-i - f^eq_-i(rho, u) bounced into i, and the reverse.
       const R neq_into_i = go - (eq_sym - eq_anti), neq_into_o = gi - (eq_sym + eq_anti);
-      g[i] = gi + blend[i] + b * (neq_into_i - gi) + solid_sym + solid_anti;
-      g[i + 1] = go + blend[i + 1] + b * (neq_into_o - go) + solid_sym - solid_anti;
+      g[i] = gi + keep * (fluid[i] - gi) + b * (neq_into_i - gi) + solid_sym + solid_anti;
+      g[i + 1] = go + keep * (fluid[i + 1] - go) + b * (neq_into_o - go) + solid_sym - solid_anti;
     }
+    v.rho[k] = rho;
+    v.j[0][k] = j[0];
+    v.j[1][k] = j[1];
+    v.j[2][k] = j[2];
+  }
+
+  // One cell given as its record (tests; the lattice uses the arrays).
+  static void collide(R g[], const CollisionParams<R>& p, PartialCell& cell) {
+    const R solid = R(cell.solid);
+    const R u1[3] = {R(cell.solid_velocity[0]), R(cell.solid_velocity[1]), R(cell.solid_velocity[2])};
+    R u2[6];
+    for (int a = 0; a < 6; ++a) u2[a] = R(cell.solid_velocity2[std::size_t(a)]);
+    R rho, j[3];
+    const PartialCellView<R> v{&solid, {&u1[0], &u1[1], &u1[2]}, {&u2[0], &u2[1], &u2[2], &u2[3], &u2[4], &u2[5]},
+                               &rho, {&j[0], &j[1], &j[2]}};
+    collide(g, p, v, 0);
     cell.rho = double(rho);
     for (int a = 0; a < 3; ++a) cell.momentum[std::size_t(a)] = double(j[a]);
   }

@@ -70,6 +70,8 @@ class PartiallySaturatedCoupling final : public ResolvedCoupling {
     std::array<double, 3> arm;       // cell centre minus particle centre
   };
 
+  void sort_cells_by_index();
+
   Lattice& lattice_;
   const PaddedGrid& grid_;
   int dim_;
@@ -81,6 +83,12 @@ class PartiallySaturatedCoupling final : public ResolvedCoupling {
   std::vector<std::int32_t> cell_slot_;   // per padded cell: its entry in cells_, or -1
   std::vector<HydroLoad> loads_;
   PartialCouplingStats stats_;
+  // For the sort into index order: per row (y + ny z) the x range particles
+  // reached, the old entries in their new order, and the sorted lists.
+  std::vector<int> row_lo_, row_hi_;
+  std::vector<std::int32_t> order_;
+  std::vector<PartialCell> sorted_cells_;
+  std::vector<double> sorted_eps_;
 };
 
 }  // namespace lbm
