@@ -30,12 +30,22 @@ string(REPLACE "\\;" ";" LBDEM "${LBDEM}")  # an MPI launcher may come first
 include(${CMAKE_CURRENT_LIST_DIR}/lbdem_script_helpers.cmake)
 lbdem_var_args(var_args "${VARS}")
 
+# Open MPI keeps a session directory under TMPDIR (/tmp/ompi.HOST.UID/...);
+# singletons started at the same moment by parallel tests race to create
+# and remove it, and one of them fails in MPI_Init. Each test gets its own
+# short TMPDIR (a long one would overflow the socket paths under it).
+string(MD5 tmp_key "${LBDEM}${DECK}${VARS}")
+string(SUBSTRING "${tmp_key}" 0 10 tmp_key)
+set(ENV{TMPDIR} "/tmp/lbdem_test_${tmp_key}")
+file(MAKE_DIRECTORY "$ENV{TMPDIR}")
+
 execute_process(
   COMMAND ${LBDEM} -in ${DECK} -log none -echo screen -var decks ${DECKS} ${var_args}
   RESULT_VARIABLE status
   OUTPUT_VARIABLE output
   ERROR_VARIABLE output
   TIMEOUT 600)
+file(REMOVE_RECURSE "$ENV{TMPDIR}")
 message("${output}")
 message("-- lbdem exit status: ${status}")
 

@@ -85,6 +85,20 @@ int main() {
              M_PI * 0.09, 1e-14);
   check_near("3D: a sphere of r = 0.3 inside its cell", lbm::cell_solid_fraction(3, {0.1, -0.05, 0.15}, 0.3),
              4.0 / 3.0 * M_PI * 0.027, 1e-6);
+  // The 2D box with shared corners gives the per-cell numbers.
+  double worst_shared = 0.0;
+  lbm::DiskCellFractions box;
+  for (int trial = 0; trial < 20; ++trial) {
+    const double cx = 10.0 + shift(rng), cy = 7.0 + shift(rng), rr = 2.0 + 3.0 * (0.5 + shift(rng));
+    const int x0 = int(std::floor(cx - rr)), y0 = int(std::floor(cy - rr));
+    const int nx = int(std::floor(cx + rr)) - x0 + 1, ny = int(std::floor(cy + rr)) - y0 + 1;
+    box.reset(cx, cy, rr, x0, y0, nx, ny);
+    for (int y = y0; y < y0 + ny; ++y)
+      for (int x = x0; x < x0 + nx; ++x)
+        worst_shared = std::max(worst_shared, std::fabs(box.fraction(x, y) -
+                                                        lbm::cell_solid_fraction(2, {x + 0.5 - cx, y + 0.5 - cy, 0.0}, rr)));
+  }
+  check_below("2D: the box's shared corners against cell by cell", worst_shared, 1e-15);
   check_near("far cell is empty", lbm::cell_solid_fraction(3, {6.0, 0.0, 0.0}, 5.0), 0.0, 0.0);
   check_near("deep cell is full", lbm::cell_solid_fraction(3, {3.0, 0.0, 0.0}, 5.0), 1.0, 0.0);
   std::printf("%d passed, %d failed\n", passes(), failures());

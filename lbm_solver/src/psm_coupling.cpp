@@ -41,6 +41,7 @@ void PartiallySaturatedCoupling::map(const std::vector<Particle>& particles) {
       lo[a] = std::max(int(std::floor(p.x[a] - p.radius)), 0);
       hi[a] = std::min(int(std::floor(p.x[a] + p.radius)), n[a] - 1);
     }
+    if (dim_ == 2) disk_.reset(p.x[0], p.x[1], p.radius, lo[0], lo[1], hi[0] - lo[0] + 1, hi[1] - lo[1] + 1);
     for (int z = lo[2]; z <= hi[2]; ++z)
       for (int y = lo[1]; y <= hi[1]; ++y) {
         const std::size_t row = std::size_t(y) + std::size_t(grid_.ny) * std::size_t(z);
@@ -48,7 +49,7 @@ void PartiallySaturatedCoupling::map(const std::vector<Particle>& particles) {
         row_hi_[row] = std::max(row_hi_[row], hi[0]);
         for (int x = lo[0]; x <= hi[0]; ++x) {
           const std::array<double, 3> arm{x + 0.5 - p.x[0], y + 0.5 - p.x[1], dim_ == 3 ? z + 0.5 - p.x[2] : 0.0};
-          const double eps = cell_solid_fraction(dim_, arm, p.radius);
+          const double eps = dim_ == 2 ? disk_.fraction(x, y) : cell_solid_fraction(dim_, arm, p.radius);
           if (eps <= 0.0) continue;
           const std::int64_t c = grid_.index(x, y, z);
           std::int32_t& slot = cell_slot_[std::size_t(c)];

@@ -58,6 +58,8 @@ const GaussRule& gauss_rule(int points) {
 
 }  // namespace
 
+double disk_corner_area(double X, double Y, double r2) { return corner_area(X, Y, r2); }
+
 double cut_cell_solid_fraction(int dim, const std::array<double, 3>& d, double radius, int gauss_points) {
   const double r2 = radius * radius;
   if (dim == 2) return std::clamp(square_area(d[0], d[1], r2), 0.0, 1.0);

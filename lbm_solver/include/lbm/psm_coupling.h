@@ -39,6 +39,7 @@
 
 #include "lbm/lattice.h"
 #include "lbm/particles.h"
+#include "lbm/solid_fraction.h"
 
 namespace lbm {
 
@@ -89,6 +90,7 @@ class PartiallySaturatedCoupling final : public ResolvedCoupling {
   std::vector<std::int32_t> order_;
   std::vector<PartialCell> sorted_cells_;
   std::vector<double> sorted_eps_;
+  DiskCellFractions disk_;  // 2D: the box's corner areas, shared between cells
 };
 
 }  // namespace lbm

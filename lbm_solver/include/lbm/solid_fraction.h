@@ -15,6 +15,9 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
 
 namespace lbm {
 
@@ -34,5 +37,47 @@ inline double cell_solid_fraction(int dim, const std::array<double, 3>& d, doubl
   if (inner > 0.0 && dist2 <= inner * inner) return 1.0;
   return cut_cell_solid_fraction(dim, d, radius, gauss_points);
 }
+
+// The area of the disk x^2 + y^2 <= r2 within [0, X] x [0, Y], signed (odd
+// in X and in Y): a cell is four of these at its corners.
+double disk_corner_area(double X, double Y, double r2);
+
+// The fractions of the cells of one disk's box, each grid node's corner
+// area computed once and shared by the cells around it (a cut cell's
+// corners are mostly another cut cell's as well): the same numbers as
+// cell_solid_fraction in 2D, with about half the corner areas.
+class DiskCellFractions {
+ public:
+  // The box of cells [x0, x0 + nx) x [y0, y0 + ny), cell centres at i + 1/2.
+  void reset(double cx, double cy, double radius, int x0, int y0, int nx, int ny) {
+    cx_ = cx;
+    cy_ = cy;
+    r_ = radius;
+    x0_ = x0;
+    y0_ = y0;
+    nodes_x_ = nx + 1;
+    node_.assign(std::size_t(nodes_x_) * std::size_t(ny + 1), std::numeric_limits<double>::quiet_NaN());
+  }
+  double fraction(int x, int y) {
+    const std::array<double, 3> d{x + 0.5 - cx_, y + 0.5 - cy_, 0.0};
+    const double dist2 = d[0] * d[0] + d[1] * d[1];
+    const double outer = r_ + 0.7071067811865476, inner = r_ - 0.7071067811865476;
+    if (dist2 >= outer * outer) return 0.0;
+    if (inner > 0.0 && dist2 <= inner * inner) return 1.0;
+    const int i = x - x0_, j = y - y0_;
+    const double a = corner(i + 1, j + 1) - corner(i, j + 1) - corner(i + 1, j) + corner(i, j);
+    return a < 0.0 ? 0.0 : (a > 1.0 ? 1.0 : a);
+  }
+
+ private:
+  double corner(int i, int j) {
+    double& v = node_[std::size_t(i) + std::size_t(nodes_x_) * std::size_t(j)];
+    if (std::isnan(v)) v = disk_corner_area(x0_ + i - cx_, y0_ + j - cy_, r_ * r_);
+    return v;
+  }
+  double cx_ = 0.0, cy_ = 0.0, r_ = 0.0;
+  int x0_ = 0, y0_ = 0, nodes_x_ = 0;
+  std::vector<double> node_;
+};
 
 }  // namespace lbm
