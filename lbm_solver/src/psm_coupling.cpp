@@ -41,6 +41,7 @@ void PartiallySaturatedCoupling::map(const std::vector<Particle>& particles) {
       lo[a] = std::max(int(std::floor(p.x[a] - p.radius)), 0);
       hi[a] = std::min(int(std::floor(p.x[a] + p.radius)), n[a] - 1);
     }
+    if (hi[0] < lo[0] || hi[1] < lo[1]) continue;  // a ghost or image wholly outside the block
     if (dim_ == 2) disk_.reset(p.x[0], p.x[1], p.radius, lo[0], lo[1], hi[0] - lo[0] + 1, hi[1] - lo[1] + 1);
     for (int z = lo[2]; z <= hi[2]; ++z)
       for (int y = lo[1]; y <= hi[1]; ++y) {
