@@ -66,7 +66,10 @@ def main():
     else:
         cases, steps, tol = [(100, 5), (100, 8), (100, 10)], 30000, 0.07
     rows, series = [], {}
-    for (N, r), coupling in [(c, m) for c in cases for m in ("mbb", "psm")]:
+    # A2_COUPLINGS (default "mbb psm"): the couplings to run, e.g. one of
+    # them alone into another report folder.
+    couplings = os.environ.get("A2_COUPLINGS", "mbb psm").split()
+    for (N, r), coupling in [(c, m) for c in cases for m in couplings]:
         wd = os.path.join(out, "runs", "N%d_r%d%s" % (N, r, "" if coupling == "mbb" else "_" + coupling))
         label = "N = %d, r = %d, %s" % (N, r, coupling)
         try:
