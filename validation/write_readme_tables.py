@@ -582,6 +582,10 @@ def study_blocks():
         "study-frames": "\n".join(compare_reports.co_moving_frames(first, second)),
         "study-third": "\n".join(compare_reports.interpolated_in_frame(first, second, third)),
         "study-reduced-status": status_paragraph("report_reduced"),
+        "study-methods": "\n".join(compare_reports.methods(
+            second, first, *(compare_reports.read_cases(os.path.join(STUDY, "report_" + p))
+                             if os.path.exists(os.path.join(STUDY, "report_" + p, "cases.csv")) else {}
+                             for p in ("psm_lab", "psm_frame075")))),
     }
 
 

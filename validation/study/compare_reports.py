@@ -109,6 +109,28 @@ def row_label(cases):
     return f"F = {frames.pop()}" if len(frames) == 1 else "F mixed"
 
 
+def methods(mbb_lab, mbb_frame, psm_lab, psm_frame):
+    """Markdown lines: each case that a partially saturated report holds,
+    P_f and <|y_r|> by both couplings in both frames (laboratory, 0.75
+    U_max), and each coupling's frame difference of <|y_r|> (frame 0.75
+    minus laboratory). A blank: that report has no finished case."""
+    names = [n for n in dict.fromkeys(list(psm_lab) + list(psm_frame))]
+    lines = ["| phi | Re_0 | d | P_f mbb lab | P_f mbb 0.75 | P_f psm lab | P_f psm 0.75 | <\\|y_r\\|> mbb lab | "
+             "<\\|y_r\\|> mbb 0.75 | <\\|y_r\\|> psm lab | <\\|y_r\\|> psm 0.75 | frame difference mbb | "
+             "frame difference psm |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for name in sorted(names, key=lambda n: (float((psm_lab.get(n) or psm_frame.get(n))["re0"]),
+                                            float((psm_lab.get(n) or psm_frame.get(n))["phi"]))):
+        rows = [r.get(name) for r in (mbb_lab, mbb_frame, psm_lab, psm_frame)]
+        any_row = next(r for r in rows if r)
+        val = lambda r, key, digits: f"{float(r[key]):.{digits}f}" if r else ""
+        diff = lambda a, b: f"{float(b['mean_abs_yr']) - float(a['mean_abs_yr']):+.3f}" if a and b else ""
+        lines.append(f"| {100 * float(any_row['phi']):g} % | {any_row['re0']} | {any_row['d']} | " +
+                     " | ".join(val(r, "P_f", 3) for r in rows) + " | " +
+                     " | ".join(val(r, "mean_abs_yr", 3) for r in rows) +
+                     f" | {diff(rows[0], rows[1])} | {diff(rows[2], rows[3])} |")
+    return lines
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("first", help="report folder (its cases.csv)")

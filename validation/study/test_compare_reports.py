@@ -9,7 +9,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study_check import check, exit_status  # noqa: E402
-from compare_reports import co_moving_frames, comparison, interpolated_in_frame  # noqa: E402
+from compare_reports import co_moving_frames, comparison, interpolated_in_frame, methods  # noqa: E402
 
 
 def row(name, phi, re0, pf, yr):
@@ -38,4 +38,15 @@ third = {"a": dict(moving["a"], frame="0.25", mean_abs_yr="0.44", vx_mean_over_u
 lines = interpolated_in_frame(moving, resting, third)
 check("a third run at frame 0.25 beside the straight line: <|y_r|> 0.4333, u_p 0.2",
       "| 5 % | 4 | 12 | 0.25 | 0.440 | 0.433 | 0.20 | 0.20 |" in lines)
+# The two couplings side by side: only the cases a psm report holds, the
+# frame differences 0.75 minus laboratory per coupling, blank where missing.
+psm_lab = dict([row("b", 0.20, 4, 0.33, 0.430)])
+psm_frame = dict([row("b", 0.20, 4, 0.34, 0.436), row("c", 0.20, 100, 0.45, 0.440)])
+lines = methods(second, first, psm_lab, psm_frame)
+check("one line per case of the psm reports", len(lines) == 4)
+check("both couplings, both frames, and each frame difference",
+      "| 20 % | 4 | 12 | 0.500 | 0.300 | 0.330 | 0.340 | 0.470 | 0.420 | 0.430 | 0.436 | -0.050 | +0.006 |" in lines)
+check("blank where a report lacks the case",
+      "| 20 % | 100 | 12 |  | 0.500 |  | 0.450 |  | 0.480 |  | 0.440 |  |  |" in lines)
+
 sys.exit(exit_status())
