@@ -16,7 +16,8 @@ PartiallySaturatedCoupling::PartiallySaturatedCoupling(Lattice& lattice)
       grid_(lattice.grid()),
       dim_(lattice.config().stencil == Stencil::D2Q9 ? 2 : 3),
       tau_(lattice.config().tau),
-      cell_slot_(std::size_t(lattice.grid().cells), -1) {}
+      cell_slot_(std::size_t(lattice.grid().cells), -1),
+      eps_sum_(std::size_t(lattice.grid().cells), 0.0) {}
 
 PartiallySaturatedCoupling::~PartiallySaturatedCoupling() {
   // The lattice must not keep reading a list this object owned.
@@ -53,23 +54,15 @@ void PartiallySaturatedCoupling::map(const std::vector<Particle>& particles) {
           const double eps = dim_ == 2 ? disk_.fraction(x, y) : cell_solid_fraction(dim_, arm, p.radius);
           if (eps <= 0.0) continue;
           const std::int64_t c = grid_.index(x, y, z);
-          std::int32_t& slot = cell_slot_[std::size_t(c)];
-          if (slot < 0) {
-            slot = std::int32_t(cells_.size());
-            PartialCell pc;
-            pc.cell = c;
-            cells_.push_back(pc);
-            cell_eps_.push_back(0.0);
-          }
-          cell_eps_[std::size_t(slot)] += eps;
+          eps_sum_[std::size_t(c)] += eps;
           const std::array<double, 3> u{p.v[0] + p.omega[1] * arm[2] - p.omega[2] * arm[1],
                                         p.v[1] + p.omega[2] * arm[0] - p.omega[0] * arm[2],
                                         p.v[2] + p.omega[0] * arm[1] - p.omega[1] * arm[0]};
-          shares_.push_back({slot, std::int32_t(k), eps, u, arm});
+          shares_.push_back({c, -1, std::int32_t(k), eps, u, arm});
         }
       }
   }
-  sort_cells_by_index();
+  list_cells_in_index_order();
   // Weights: B of the cell's summed fraction, shared in proportion to eps_s.
   std::vector<double>& weight_per_eps = cell_eps_;  // turned into B / eps in place
   for (std::size_t j = 0; j < cells_.size(); ++j) {
@@ -95,30 +88,26 @@ void PartiallySaturatedCoupling::map(const std::vector<Particle>& particles) {
   lattice_.set_partial_cells(&cells_);
 }
 
-// The cells in padded-index order, found row by row between the leftmost
-// and rightmost cell any particle reached in the row: the lattice then
-// sweeps a particle's cells of one row as one run (partial_cells.h).
-void PartiallySaturatedCoupling::sort_cells_by_index() {
-  order_.clear();
+// The covered cells in padded-index order, found row by row between the
+// leftmost and rightmost cell any particle reached in the row (the lattice
+// then sweeps a particle's cells of one row as one run, partial_cells.h),
+// with their summed fractions; then each share learns its cell's entry.
+void PartiallySaturatedCoupling::list_cells_in_index_order() {
   for (std::size_t row = 0; row < row_lo_.size(); ++row) {
     if (row_hi_[row] < row_lo_[row]) continue;
     const std::int64_t base = grid_.index(0, int(row % std::size_t(grid_.ny)), int(row / std::size_t(grid_.ny)));
     for (int x = row_lo_[row]; x <= row_hi_[row]; ++x) {
-      const std::int32_t slot = cell_slot_[std::size_t(base + x)];
-      if (slot >= 0) order_.push_back(slot);
+      double& eps = eps_sum_[std::size_t(base + x)];
+      if (eps <= 0.0) continue;
+      cell_slot_[std::size_t(base + x)] = std::int32_t(cells_.size());
+      PartialCell pc;
+      pc.cell = base + x;
+      cells_.push_back(pc);
+      cell_eps_.push_back(eps);
+      eps = 0.0;
     }
   }
-  sorted_cells_.resize(cells_.size());
-  sorted_eps_.resize(cells_.size());
-  for (std::size_t k = 0; k < order_.size(); ++k) {
-    const std::size_t old = std::size_t(order_[k]);
-    sorted_cells_[k] = cells_[old];
-    sorted_eps_[k] = cell_eps_[old];
-    cell_slot_[std::size_t(cells_[old].cell)] = std::int32_t(k);
-  }
-  for (Share& s : shares_) s.cell = cell_slot_[std::size_t(cells_[std::size_t(s.cell)].cell)];
-  cells_.swap(sorted_cells_);
-  cell_eps_.swap(sorted_eps_);
+  for (Share& s : shares_) s.cell = cell_slot_[std::size_t(s.padded)];
 }
 
 const std::vector<HydroLoad>& PartiallySaturatedCoupling::collect() {

@@ -64,14 +64,15 @@ class PartiallySaturatedCoupling final : public ResolvedCoupling {
  private:
   // One particle's part of one cell.
   struct Share {
-    std::int32_t cell;      // index into cells_
+    std::int64_t padded;    // the cell's padded index
+    std::int32_t cell;      // its entry in cells_ (set once the list is in index order)
     std::int32_t particle;  // index into particles_
     double eps;             // its solid fraction, then (after map) its weight B_s
     std::array<double, 3> velocity;  // the particle's velocity at the cell centre
     std::array<double, 3> arm;       // cell centre minus particle centre
   };
 
-  void sort_cells_by_index();
+  void list_cells_in_index_order();
 
   Lattice& lattice_;
   const PaddedGrid& grid_;
@@ -84,12 +85,10 @@ class PartiallySaturatedCoupling final : public ResolvedCoupling {
   std::vector<std::int32_t> cell_slot_;   // per padded cell: its entry in cells_, or -1
   std::vector<HydroLoad> loads_;
   PartialCouplingStats stats_;
-  // For the sort into index order: per row (y + ny z) the x range particles
-  // reached, the old entries in their new order, and the sorted lists.
+  // Per row (y + ny z) the x range the particles reached, and per padded
+  // cell the fractions summed over them (zero again once listed).
   std::vector<int> row_lo_, row_hi_;
-  std::vector<std::int32_t> order_;
-  std::vector<PartialCell> sorted_cells_;
-  std::vector<double> sorted_eps_;
+  std::vector<double> eps_sum_;
   DiskCellFractions disk_;  // 2D: the box's corner areas, shared between cells
 };
 
