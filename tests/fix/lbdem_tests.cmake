@@ -205,8 +205,9 @@ lbdem_deck_test(lbdem_settling_sphere_linear ${PROJECT_SOURCE_DIR}/examples/sett
 lbdem_deck_test(lbdem_settling_sphere_galilean ${PROJECT_SOURCE_DIR}/examples/settling_sphere/in.settling
   success PATTERNS "settling check: PASS" VARS N 50 r 5 steps 6000 boundary linear exchange galilean tol 0.04)
 # The same sphere as partially saturated cells (coupling psm): its solid
-# fraction is exact to 1e-5 per cell, so its hydrodynamic radius is off by
-# less than the staircase's; held to the interpolated surface's 4 %.
+# fractions are exact to the quadrature's error (test solid_fraction), so
+# its hydrodynamic radius is off by less than the staircase's; held to the
+# interpolated surface's 4 %.
 lbdem_deck_test(lbdem_settling_sphere_psm ${PROJECT_SOURCE_DIR}/examples/settling_sphere/in.settling
   success PATTERNS "coupling psm: particles are partially saturated cells" "settling check: PASS"
   VARS N 50 r 5 steps 6000 method psm tol 0.04)
@@ -270,9 +271,9 @@ lbdem_deck_test(lbdem_sphere_in_shear ${lbdem_decks}/in.sphere_in_shear success 
   "torque check: PASS" "rotation check: PASS" "wall speed check: PASS")
 # The same sphere as partially saturated cells at tau = 1: the weight
 # B(eps, tau) lets the fluid into the surface cells the more, the larger
-# tau - 1/2, and at the deck's tau = 2 the held torque is 0.83 of the
-# Stokes value (0.98 at tau = 1; fix_lb_mbb.md, "Partially saturated
-# cells"). The same checks and tolerances.
+# tau - 1/2, and at the deck's tau = 2 the held torque misses its bound
+# (fix_lb_mbb.md, "Partially saturated cells"). The same checks and
+# tolerances.
 lbdem_deck_test(lbdem_sphere_in_shear_psm ${lbdem_decks}/in.sphere_in_shear success PATTERNS
   "coupling psm" "torque check: PASS" "rotation check: PASS" "wall speed check: PASS" VARS method psm tau 1.0)
 

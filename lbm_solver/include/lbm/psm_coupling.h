@@ -4,8 +4,8 @@
 //
 // No cell changes state: every cell stays fluid, and a cell that particles
 // overlap collides with the blended operator of psm_collision.h, weighted by
-// B(eps, tau) of its solid fraction eps (solid_fraction.h: exact in 2D, to
-// about 1e-5 per cell in 3D). As a particle moves across the lattice its
+// B(eps, tau) of its solid fraction eps (solid_fraction.h: exact in 2D, a
+// Gauss-Legendre quadrature of exact sections in 3D). As a particle moves across the lattice its
 // weights change continuously, so there are no covered or uncovered cells
 // and no momentum jumps with them; the fluid inside a particle stays and is
 // driven towards the particle's motion.

@@ -26,16 +26,22 @@ inline constexpr int kSolidFractionGaussPoints = 4;
 // The fraction of a cell the surface cuts (out of line: the quadrature).
 double cut_cell_solid_fraction(int dim, const std::array<double, 3>& d, double radius, int gauss_points);
 
-// Inline, so that the mapping's loop over a particle's box decides the
-// many empty and full cells without a call.
-inline double cell_solid_fraction(int dim, const std::array<double, 3>& d, double radius,
-                                  int gauss_points = 0) {  // 3D, 2 to 6; 0: kSolidFractionGaussPoints
-  const double dist2 = d[0] * d[0] + d[1] * d[1] + (dim == 3 ? d[2] * d[2] : 0.0);
+// 0 or 1 for a cell farther than sqrt(D)/2 from the surface (its centre at
+// squared distance dist2 from the particle's), -1 for a cut cell. Inline,
+// so that the mapping's loop over a particle's box decides the many empty
+// and full cells without a call.
+inline double trivial_solid_fraction(int dim, double dist2, double radius) {
   const double half_diagonal = dim == 3 ? 0.8660254037844386 : 0.7071067811865476;
   const double outer = radius + half_diagonal, inner = radius - half_diagonal;
   if (dist2 >= outer * outer) return 0.0;
   if (inner > 0.0 && dist2 <= inner * inner) return 1.0;
-  return cut_cell_solid_fraction(dim, d, radius, gauss_points);
+  return -1.0;
+}
+
+inline double cell_solid_fraction(int dim, const std::array<double, 3>& d, double radius,
+                                  int gauss_points = 0) {  // 3D, 2 to 6; 0: kSolidFractionGaussPoints
+  const double trivial = trivial_solid_fraction(dim, d[0] * d[0] + d[1] * d[1] + (dim == 3 ? d[2] * d[2] : 0.0), radius);
+  return trivial >= 0.0 ? trivial : cut_cell_solid_fraction(dim, d, radius, gauss_points);
 }
 
 // The area of the disk x^2 + y^2 <= r2 within [0, X] x [0, Y], signed (odd
@@ -59,11 +65,9 @@ class DiskCellFractions {
     node_.assign(std::size_t(nodes_x_) * std::size_t(ny + 1), std::numeric_limits<double>::quiet_NaN());
   }
   double fraction(int x, int y) {
-    const std::array<double, 3> d{x + 0.5 - cx_, y + 0.5 - cy_, 0.0};
-    const double dist2 = d[0] * d[0] + d[1] * d[1];
-    const double outer = r_ + 0.7071067811865476, inner = r_ - 0.7071067811865476;
-    if (dist2 >= outer * outer) return 0.0;
-    if (inner > 0.0 && dist2 <= inner * inner) return 1.0;
+    const double dx = x + 0.5 - cx_, dy = y + 0.5 - cy_;
+    const double trivial = trivial_solid_fraction(2, dx * dx + dy * dy, r_);
+    if (trivial >= 0.0) return trivial;
     const int i = x - x0_, j = y - y0_;
     const double a = corner(i + 1, j + 1) - corner(i, j + 1) - corner(i + 1, j) + corner(i, j);
     return a < 0.0 ? 0.0 : (a > 1.0 ? 1.0 : a);
