@@ -8,7 +8,7 @@ endfunction()
 
 foreach(t equilibrium_moments conservation_periodic shear_wave_viscosity couette watchdog
           moving_boundary_links particle_momentum_conservation dragged_particle_force gauge_pressure
-          linear_boundary_periodic_face solid_fraction psm_coupling)
+          linear_boundary_periodic_face solid_fraction psm_coupling trapped_cells)
   lbdem_test(${t})
   add_test(NAME ${t} COMMAND test_${t})
 endforeach()

@@ -40,27 +40,60 @@ void ParticleCoupling::cover_cells(const std::vector<Particle>& particles) {
   cover_trapped_cells(particles);
 }
 
+// Covers cell c (interior, at x, y, z) if it is fluid with no fluid
+// neighbour; the nearest of the particles around it takes it (by the same
+// geometric rule as overlaps, so the choice does not depend on which region
+// found the cell first), or `fallback` if no neighbour is a particle's.
+inline void ParticleCoupling::cover_if_trapped(const std::vector<Particle>& particles, std::int64_t c, int x, int y, int z,
+                                        std::int32_t fallback) {
+  const CellFlag* flags = lattice_.flag_data();
+  // Ghost cells count too: their owner comes from the images, their wall
+  // flag from the faces.
+  auto solid = [&](std::int64_t m) {
+    return owner_[std::size_t(m)] >= 0 || flags[m] == CellFlag::Wall || flags[m] == CellFlag::MovingWall;
+  };
+  if (solid(c)) return;
+  for (int i = 1; i < q_; ++i)
+    if (!solid(c + offset_[std::size_t(i)])) return;
+  std::int32_t best = -1;
+  for (int i = 1; i < q_; ++i) {
+    const std::int32_t o = owner_[std::size_t(c + offset_[std::size_t(i)])];
+    if (o >= 0 && (best < 0 || covers_first(particles[std::size_t(o)], particles[std::size_t(best)], x, y, z)))
+      best = o;
+  }
+  owner_[std::size_t(c)] = best >= 0 ? best : fallback;
+  covered_.push_back(c);
+  ++stats_.trapped_cells;
+  ++stats_.covered_cells;  // interior cells only
+}
+
 // A fluid cell whose every neighbour is solid (between a particle and a
 // wall, or between touching particles) exchanges nothing with the rest of
 // the fluid; its moving-boundary terms then change its mass step after step
 // until it blows up. Such cells are covered by the nearest particle.
+//
+// Where to look: a cell outside one sphere or disk cannot have all its
+// neighbours inside it (it lies between two opposite neighbours, and the
+// body is convex), so a trapped cell touches two bodies. Between particles
+// i and j it lies one cell from both boxes; one more cell covers a cell
+// that a trapped neighbour traps (and the worklist below the rest of such
+// chains). Only particles within a few cells of each other are paired
+// (their surfaces are then at most 2 sqrt 2 apart; the margin of 4 keeps
+// the chains in reach), and only particles near a wall search their box
+// for cells against it.
 void ParticleCoupling::cover_trapped_cells(const std::vector<Particle>& particles) {
-  const int Q = q_;
-  const CellFlag* flags = lattice_.flag_data();
-  // Ghost cells count too: their owner comes from the images, their wall
-  // flag from the faces.
-  auto solid = [&](std::int64_t n) {
-    return owner_[std::size_t(n)] >= 0 || flags[n] == CellFlag::Wall || flags[n] == CellFlag::MovingWall;
-  };
-  // A cell outside one sphere or disk cannot have all its neighbours inside
-  // it (it lies between two opposite neighbours, and the body is convex),
-  // so a trapped cell touches two bodies: only particles within a few cells
-  // of another particle or of a wall are searched. Their surfaces are then
-  // at most 2 sqrt 2 apart; the margin of 4 also covers a trapped cell that
-  // makes its neighbour trapped.
   const double margin = 4.0;
-  std::vector<char> near(particles.size(), 0);
-  std::vector<std::array<double, 3>> centres;
+  const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
+  auto grown = [&](CellBox b, int by) {  // within the interior cells: the loops below cover only those
+    for (int a = 0; a < dim_; ++a) {
+      b.lo[a] = std::max(b.lo[a] - by, 0);
+      b.hi[a] = std::min(b.hi[a] + by, n[a] - 1);
+    }
+    return b;
+  };
+  trapped_regions_.clear();
+  std::vector<std::array<double, 3>>& centres = trapped_centres_;
+  centres.clear();
   double rmax = 0.0;
   for (const Particle& p : particles) {
     centres.push_back(p.x);
@@ -70,42 +103,63 @@ void ParticleCoupling::cover_trapped_cells(const std::vector<Particle>& particle
     double d2 = 0.0;
     for (int a = 0; a < dim_; ++a) d2 += (centres[i][a] - centres[j][a]) * (centres[i][a] - centres[j][a]);
     const double reach = particles[i].radius + particles[j].radius + margin;
-    if (d2 < reach * reach) near[i] = near[j] = 1;
+    if (!(d2 < reach * reach)) return false;
+    const CellBox bi = grown(bounding_box(particles[i], false), 2), bj = grown(bounding_box(particles[j], false), 2);
+    CellBox both;
+    for (int a = 0; a < 3; ++a) {
+      both.lo[a] = std::max(bi.lo[a], bj.lo[a]);
+      both.hi[a] = std::min(bi.hi[a], bj.hi[a]);
+      if (both.hi[a] < both.lo[a]) return false;
+    }
+    trapped_regions_.push_back({both, std::int32_t(i), std::int32_t(j)});
     return false;
   });
   for (std::size_t k = 0; k < particles.size(); ++k) {
-    const Particle& p = particles[k];
-    if (!near[k] && !wall_near(bounding_box(p, false), int(std::ceil(margin)))) continue;
-    CellBox b = bounding_box(p, false);
-    for (int a = 0; a < dim_; ++a) {
-      const int n = a == 0 ? grid_.nx : a == 1 ? grid_.ny : grid_.nz;
-      b.lo[a] = std::max(b.lo[a] - 1, 0);
-      b.hi[a] = std::min(b.hi[a] + 1, n - 1);
-    }
+    const CellBox b = bounding_box(particles[k], false);
+    if (wall_near(b, int(std::ceil(margin)))) trapped_regions_.push_back({grown(b, 1), std::int32_t(k), -1});
+  }
+  const std::size_t first_trapped = covered_.size();
+  for (const TrappedRegion& region : trapped_regions_) {
+    const CellBox& b = region.box;
+    // A pair's trapped cell has a neighbour in each of the two: its centre
+    // lies within r + sqrt 2 of both centres (the lens of the grown disks or
+    // spheres), which in a row is the overlap of two chords.
+    const Particle* pair[2] = {region.other >= 0 ? &particles[std::size_t(region.fallback)] : nullptr,
+                               region.other >= 0 ? &particles[std::size_t(region.other)] : nullptr};
     for (int z = b.lo[2]; z <= b.hi[2]; ++z)
       for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
-        const std::int64_t row = grid_.index(0, y, z);
-        for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
-          const std::int64_t c = row + x;
-          if (solid(c)) continue;
-          bool trapped = true;
-          for (int i = 1; i < Q && trapped; ++i) trapped = solid(c + offset_[std::size_t(i)]);
-          if (!trapped) continue;
-          // The nearest of the particles around it takes it (by the same
-          // geometric rule as overlaps, so the choice does not depend on
-          // which particle's box found the cell first).
-          std::int32_t best = -1;
-          for (int i = 1; i < Q; ++i) {
-            const std::int32_t o = owner_[std::size_t(c + offset_[std::size_t(i)])];
-            if (o >= 0 && (best < 0 || covers_first(particles[std::size_t(o)], particles[std::size_t(best)], x, y, z)))
-              best = o;
+        int x0 = b.lo[0], x1 = b.hi[0];
+        if (pair[0]) {
+          for (const Particle* p : pair) {
+            const double reach = p->radius + 1.4142135623730951 + 1e-9;
+            const double dy = y + 0.5 - p->x[1], dz = dim_ == 3 ? z + 0.5 - p->x[2] : 0.0;
+            const double h2 = reach * reach - dy * dy - dz * dz;
+            if (h2 < 0.0) {
+              x1 = x0 - 1;
+              break;
+            }
+            const double h = std::sqrt(h2);
+            x0 = std::max(x0, int(std::floor(p->x[0] - h - 0.5)));
+            x1 = std::min(x1, int(std::ceil(p->x[0] + h - 0.5)));
           }
-          owner_[std::size_t(c)] = best >= 0 ? best : std::int32_t(k);
-          covered_.push_back(c);
-          ++stats_.trapped_cells;
-          ++stats_.covered_cells;  // the loop runs over interior cells only
         }
+        const std::int64_t row = grid_.index(0, y, z);
+        for (int x = x0; x <= x1; ++x) cover_if_trapped(particles, row + x, x, y, z, region.fallback);
       }
+  }
+  // A cell covered here can trap a neighbour outside the regions, or one
+  // the scan passed before: its neighbours are looked at again, until no
+  // cell is left trapped whatever the order of the search.
+  for (std::size_t e = first_trapped; e < covered_.size(); ++e) {
+    const std::int64_t c = covered_[e];
+    int x, y, z;
+    grid_.coords(c, x, y, z);
+    for (int i = 1; i < q_; ++i) {
+      const std::array<int, 3>& ci = c_[std::size_t(i)];
+      const int nx = x + ci[0], ny = y + ci[1], nz = z + ci[2];
+      if (grid_.interior(nx, ny, nz))
+        cover_if_trapped(particles, c + offset_[std::size_t(i)], nx, ny, nz, owner_[std::size_t(c)]);
+    }
   }
 }
 

@@ -173,6 +173,8 @@ class ParticleCoupling final : public ResolvedCoupling {
 
   void cover_cells(const std::vector<Particle>& particles);
   void cover_trapped_cells(const std::vector<Particle>& particles);
+  void cover_if_trapped(const std::vector<Particle>& particles, std::int64_t c, int x, int y, int z,
+                        std::int32_t fallback);
   bool wall_near(CellBox box, int margin) const;
   int cell_depth(int x, int y, int z) const;
   void apply_transitions(const std::vector<Particle>& particles);
@@ -238,6 +240,16 @@ class ParticleCoupling final : public ResolvedCoupling {
   };
   std::vector<ShellCell> shell_;
   std::vector<std::size_t> shell_begin_;
+  // Where cover_trapped_cells() searches this step (cell_cover.cpp): a box,
+  // and the pair of particles whose lens it holds (other = -1: a particle
+  // near a wall, its whole box); a trapped cell with no particle neighbour
+  // goes to `fallback`.
+  struct TrappedRegion {
+    CellBox box;
+    std::int32_t fallback, other;
+  };
+  std::vector<TrappedRegion> trapped_regions_;
+  std::vector<std::array<double, 3>> trapped_centres_;
   // This step's links, particle after particle. With threads, particles
   // are dealt to them in contiguous ranges: the first thread's links go
   // straight here, the others' to side lists appended in order, so the list
