@@ -13,19 +13,36 @@ namespace lbm {
 void ParticleCoupling::cover_cells(const std::vector<Particle>& particles) {
   shell_.clear();
   shell_begin_.assign(1, 0);
+  if (dim_ == 2) cover_cells_in<2>(particles);
+  else cover_cells_in<3>(particles);
+  cover_trapped_cells(particles);
+}
+
+template <int D>
+void ParticleCoupling::cover_cells_in(const std::vector<Particle>& particles) {
+  const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
   for (std::size_t k = 0; k < particles.size(); ++k) {
     const Particle& p = particles[k];
     const CellBox b = bounding_box(p, true);
+    // A box within the block's interior needs no test of each cell for the
+    // count of covered interior cells.
+    bool inside = true;
+    for (int a = 0; a < D; ++a) inside = inside && b.lo[a] >= 0 && b.hi[a] < n[a];
     // Cells deeper than the longest lattice vector (sqrt 2) have no fluid
     // neighbour; the others, its surface shell, are listed for build_links.
     const double deep = std::max(0.0, p.radius - 1.5);
+    const double r2 = p.radius * p.radius, deep2 = deep * deep;
     for (int z = b.lo[2]; z <= b.hi[2]; ++z)
-      for (int y = b.lo[1]; y <= b.hi[1]; ++y)
+      for (int y = b.lo[1]; y <= b.hi[1]; ++y) {
+        const double dy = y + 0.5 - p.x[1], dz = D == 3 ? z + 0.5 - p.x[2] : 0.0;
+        const double dyz2 = dy * dy + dz * dz;
+        const std::int64_t row = grid_.index(0, y, z);
         for (int x = b.lo[0]; x <= b.hi[0]; ++x) {
-          const double d2 = centre_distance2(p, x, y, z);
-          if (!(d2 < p.radius * p.radius)) continue;
-          const std::int64_t c = grid_.index(x, y, z);
-          if (d2 >= deep * deep) shell_.push_back({c, x, y, z});
+          const double dx = x + 0.5 - p.x[0];
+          const double d2 = dx * dx + dyz2;
+          if (!(d2 < r2)) continue;
+          const std::int64_t c = row + x;
+          if (d2 >= deep2) shell_.push_back({c, x, y, z});
           std::int32_t& owner = owner_[std::size_t(c)];
           if (owner >= 0) {  // overlapping particles
             if (covers_first(p, particles[std::size_t(owner)], x, y, z)) owner = std::int32_t(k);
@@ -33,11 +50,11 @@ void ParticleCoupling::cover_cells(const std::vector<Particle>& particles) {
           }
           owner = std::int32_t(k);
           covered_.push_back(c);
-          if (grid_.interior(x, y, z)) ++stats_.covered_cells;
+          if (inside || grid_.interior(x, y, z)) ++stats_.covered_cells;
         }
+      }
     shell_begin_.push_back(shell_.size());
   }
-  cover_trapped_cells(particles);
 }
 
 // Covers cell c (interior, at x, y, z) if it is fluid with no fluid

@@ -16,16 +16,19 @@
 
 namespace lbm {
 
-// enters the particle: the smaller root of |from + q c - x_p| = r. A cell
-// covered as trapped (its centre outside) or round-off can leave no root in
-// (0, 1]: such links stay half-way.
-double ParticleCoupling::crossing(const Particle& p, const std::array<double, 3>& from,
-                                  const std::array<int, 3>& c) const {
+namespace {
+
+// Where the link from the fluid cell's centre `from` along c enters the
+// particle: the smaller root q of |from + q c - x_p| = r. A cell covered as
+// trapped (its centre outside) or round-off can leave no root in (0, 1]:
+// such links stay half-way.
+template <int D>
+double crossing(const Particle& p, const double from[3], const std::array<int, 3>& c) {
   double a = 0.0, b = 0.0, e = -p.radius * p.radius;
-  for (int k = 0; k < dim_; ++k) {
-    const double d = from[k] - p.x[k];
-    a += double(c[k] * c[k]);
-    b += 2.0 * c[k] * d;
+  for (int k = 0; k < D; ++k) {
+    const double d = from[k] - p.x[std::size_t(k)];
+    a += double(c[std::size_t(k)] * c[std::size_t(k)]);
+    b += 2.0 * c[std::size_t(k)] * d;
     e += d * d;
   }
   const double disc = b * b - 4.0 * a * e;
@@ -33,6 +36,8 @@ double ParticleCoupling::crossing(const Particle& p, const std::array<double, 3>
   const double q = (-b - std::sqrt(disc)) / (2.0 * a);
   return q > 0.0 && q <= 1.0 ? q : 0.5;
 }
+
+}  // namespace
 
 // How many whole cells lie between the cell and the block's nearest face
 // (0 for a cell on the face, capped at 2): its neighbours up to that many
@@ -46,7 +51,17 @@ int ParticleCoupling::cell_depth(int x, int y, int z) const {
 
 void ParticleCoupling::build_links_of(const std::vector<Particle>& particles, std::size_t k0, std::size_t k1,
                                       LinkList& out) const {
+  if (dim_ == 2) build_links_in<2>(particles, k0, k1, out);
+  else build_links_in<3>(particles, k0, k1, out);
+}
+
+// The lattice's dimension D known at compile time: the per-link loops over
+// the axes unroll, and the third axis of a 2D lattice costs nothing.
+template <int D>
+void ParticleCoupling::build_links_in(const std::vector<Particle>& particles, std::size_t k0, std::size_t k1,
+                                      LinkList& out) const {
   const int Q = q_;
+  const bool linear = options_.boundary == ParticleBoundary::Linear;
   const CellFlag* flags = lattice_.flag_data();
   const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
   for (std::size_t k = k0; k < k1; ++k) {
@@ -55,7 +70,7 @@ void ParticleCoupling::build_links_of(const std::vector<Particle>& particles, st
     // A box two cells clear of the block's faces reaches no ghost cell with
     // its links or the cells behind them: no coordinate checks there.
     bool clear = true;
-    for (int a = 0; a < dim_; ++a) clear = clear && b.lo[a] >= 2 && b.hi[a] <= n[a] - 3;
+    for (int a = 0; a < D; ++a) clear = clear && b.lo[a] >= 2 && b.hi[a] <= n[a] - 3;
     // Only the cells of its surface shell can have a fluid neighbour
     // (cover_cells listed them, in cell order); of those, the ones another
     // particle took are not its own.
@@ -77,16 +92,19 @@ void ParticleCoupling::build_links_of(const std::vector<Particle>& particles, st
         const int fx = x - ci[0], fy = y - ci[1], fz = z - ci[2];
         // Ladd's boundary node: the middle of the link; with the linear
         // boundary, where the surface crosses it.
-        const std::array<double, 3> from = {fx + 0.5, fy + 0.5, dim_ == 3 ? fz + 0.5 : 0.0};
-        const double q = options_.boundary == ParticleBoundary::Linear ? crossing(p, from, ci) : 0.5;
-        const std::array<double, 3> at = {from[0] + q * ci[0], from[1] + q * ci[1],
-                                          dim_ == 3 ? from[2] + q * ci[2] : 0.0};
+        const double from[3] = {fx + 0.5, fy + 0.5, D == 3 ? fz + 0.5 : 0.0};
+        const double q = linear ? crossing<D>(p, from, ci) : 0.5;
+        double arm[3] = {0.0, 0.0, 0.0};
+        for (int a = 0; a < D; ++a) arm[a] = from[a] + q * ci[std::size_t(a)] - p.x[std::size_t(a)];
         // Filled in place: a temporary MovingLink copied in with wide
         // loads stalled on its own narrow stores (a quarter of this loop).
         MovingLink& link = out.links.emplace_back();
         link.cell = f;
         link.dir = i;
-        link.velocity = surface_velocity(p, at);
+        // The surface velocity v + omega x r at the boundary point.
+        link.velocity = {p.v[0] + p.omega[1] * arm[2] - p.omega[2] * arm[1],
+                         p.v[1] + p.omega[2] * arm[0] - p.omega[0] * arm[2],
+                         p.v[2] + p.omega[0] * arm[1] - p.omega[1] * arm[0]};
         link.q = q;
         if (q < 0.5) {  // only q < 1/2 interpolates with the cell behind
           // Behind a cell at a periodic or rank face lies a ghost: its
@@ -100,7 +118,7 @@ void ParticleCoupling::build_links_of(const std::vector<Particle>& particles, st
           if (fluid) link.behind = behind;
         }
         out.owner.push_back(std::int32_t(k));
-        out.arm.push_back({at[0] - p.x[0], at[1] - p.x[1], dim_ == 3 ? at[2] - p.x[2] : 0.0});
+        out.arm.push_back({arm[0], arm[1], arm[2]});
       }
     }
   }

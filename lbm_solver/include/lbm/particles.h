@@ -154,7 +154,6 @@ class ParticleCoupling final : public ResolvedCoupling {
   };
   CellBox bounding_box(const Particle& p, bool with_ghosts) const;
   bool covers_first(const Particle& p, const Particle& q, int x, int y, int z) const;
-  double crossing(const Particle& p, const std::array<double, 3>& from, const std::array<int, 3>& c) const;
   // Called per cell and per link of every particle: defined here, so that
   // they inline into the mapping loops of every file that uses them.
   std::array<double, 3> cell_centre(int x, int y, int z) const {
@@ -172,6 +171,8 @@ class ParticleCoupling final : public ResolvedCoupling {
   }
 
   void cover_cells(const std::vector<Particle>& particles);
+  template <int D>
+  void cover_cells_in(const std::vector<Particle>& particles);
   void cover_trapped_cells(const std::vector<Particle>& particles);
   void cover_if_trapped(const std::vector<Particle>& particles, std::int64_t c, int x, int y, int z,
                         std::int32_t fallback);
@@ -196,6 +197,8 @@ class ParticleCoupling final : public ResolvedCoupling {
     }
   };
   void build_links_of(const std::vector<Particle>& particles, std::size_t k0, std::size_t k1, LinkList& out) const;
+  template <int D>
+  void build_links_in(const std::vector<Particle>& particles, std::size_t k0, std::size_t k1, LinkList& out) const;
   void add_impulse(int k, const std::array<double, 3>& at, const std::array<double, 3>& impulse);
   // Momentum of populations f that a covered or refilled cell at `at` trades
   // with p, in the frame of the momentum exchange if relative_allowed (not
