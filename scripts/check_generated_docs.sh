@@ -3,7 +3,9 @@
 # writes from the stored results: the blocks
 #   <!-- BEGIN generated:NAME --> ... <!-- END generated:NAME -->
 # of README.md, examples/dense_channel/README, validation/README.md,
-# validation/study/README.md and benchmarks/README.md are rewritten in memory
+# validation/study/README.md, benchmarks/README.md, the READMEs of
+# benchmarks/{stress,parallel,convergence} and fix_lbm_coupling/doc/running.md
+# are rewritten in memory
 # by scripts/write_generated_docs.py --check (nothing is changed) and any
 # difference is printed as a diff. Runs no simulation; ctest runs it as
 # docs_generated_up_to_date. After new results, or to repair a block:

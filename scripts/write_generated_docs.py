@@ -6,11 +6,15 @@ The blocks (`<!-- BEGIN generated:NAME -->` ... `<!-- END generated:NAME -->`)
 of README.md and examples/dense_channel/README (scripts/write_main_job_docs.py,
 from examples/dense_channel/main_job_summary.txt), validation/README.md and
 validation/study/README.md (validation/write_readme_tables.py, from
-validation/report/ and validation/study/report_*/) and benchmarks/README.md
-(benchmarks/write_readme_tables.py, from benchmarks/results/ and
-validation/report/). The scripts that store results call this
+validation/report/ and validation/study/report_*/), benchmarks/README.md and
+the READMEs of benchmarks/stress, benchmarks/parallel and
+benchmarks/convergence (benchmarks/write_readme_tables.py, from
+benchmarks/results/ and validation/report/) and
+fix_lbm_coupling/doc/running.md (scripts/write_running_docs.py, from the
+same). The scripts that store results call this
 (validation/run.sh full, run_study.py --publish, benchmarks/run_all.sh and
-the other benchmark drivers; scripts/main_job.sh calls its own writer). --check changes nothing, prints how each file
+the other benchmark drivers; scripts/main_job.sh calls its own writer).
+--check changes nothing, prints how each file
 differs and exits 1 if any does (scripts/check_generated_docs.sh, ctest
 docs_generated_up_to_date). Standard library only.
 """
@@ -24,7 +28,7 @@ sys.path.insert(0, HERE)
 import generated_blocks  # noqa: E402
 
 WRITERS = ("scripts/write_main_job_docs.py", "validation/write_readme_tables.py",
-           "benchmarks/write_readme_tables.py")
+           "benchmarks/write_readme_tables.py", "scripts/write_running_docs.py")
 
 
 def load(rel):

@@ -4,7 +4,8 @@
 # ghost exchange, link passes, particle coupling, DEM) from fix lb/mbb's
 # end-of-run report. Cases: the paper's 2D channel (500 x 100, phi = 10 %,
 # d = 12 cells, the main job's case) and a 3D channel (128 x 64 x 64, 64
-# spheres of r = 6). Writes benchmarks/results/scaling.csv and scaling.md.
+# spheres of r = 6). Writes benchmarks/results/scaling.csv and scaling.md,
+# then the READMEs' generated blocks (scripts/write_generated_docs.py).
 # Timings: run it on an otherwise quiet machine.
 #
 #   bash benchmarks/parallel/run_scaling.sh [LBM steps 2D] [LBM steps 3D]
@@ -57,3 +58,5 @@ for deck in 2d 3d; do
 done
 /usr/bin/python3 "$here/scaling_table.py" "$csv" > "$out/scaling.md"
 cat "$out/scaling.md"
+# The READMEs' generated blocks, written again from the stored results.
+/usr/bin/python3 "$top/scripts/write_generated_docs.py"
