@@ -92,12 +92,13 @@ inline void ParticleCoupling::cover_if_trapped(const std::vector<Particle>& part
 // Where to look: a cell outside one sphere or disk cannot have all its
 // neighbours inside it (it lies between two opposite neighbours, and the
 // body is convex), so a trapped cell touches two bodies. Between particles
-// i and j it lies one cell from both boxes; one more cell covers a cell
-// that a trapped neighbour traps (and the worklist below the rest of such
-// chains). Only particles within a few cells of each other are paired
-// (their surfaces are then at most 2 sqrt 2 apart; the margin of 4 keeps
-// the chains in reach), and only particles near a wall search their box
-// for cells against it.
+// i and j it has a neighbour in each, so its centre lies within r + sqrt 2
+// of both centres: the lens of the two grown bodies, searched row by row
+// within the boxes grown by two cells. A cell that a trapped neighbour
+// traps is found by the worklist at the end. Only particles within a few
+// cells of each other are paired (their surfaces are then at most
+// 2 sqrt 2 apart; the margin of 4 is wider), and only particles near a
+// wall search their box for cells against it.
 void ParticleCoupling::cover_trapped_cells(const std::vector<Particle>& particles) {
   const double margin = 4.0;
   const int n[3] = {grid_.nx, grid_.ny, grid_.nz};

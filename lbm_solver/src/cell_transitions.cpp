@@ -74,9 +74,6 @@ void ParticleCoupling::apply_transitions(const std::vector<Particle>& particles)
   for (std::int64_t c : uncovered) owner_[std::size_t(c)] = kNoOwner;
 }
 
-// Fraction q of the link from the fluid cell centre `from` along c where it
-
-
 namespace {
 // f_i^eq(rho, u) of a direction known at run time (equilibrium.h).
 double equilibrium_at(const std::array<int, 3>& c, double w, double rho, const std::array<double, 3>& u) {

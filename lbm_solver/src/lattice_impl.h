@@ -100,58 +100,14 @@ class LatticeImpl final : public Lattice {
     exchange_.mirror_cells(width, value_of, out.data());
   }
 
-  void initialise_equilibrium(double rho, std::array<double, 3> u) override {
-    R g[Q];
-    const R uu[3] = {R(u[0]), R(u[1]), R(u[2])};
-    for (int i = 0; i < Q; ++i) g[i] = shifted_equilibrium<L, R>(i, R(rho - 1.0), uu);
-    R* p = pops_.get();
-    // Every slot, ghosts included, so nothing uninitialised is ever read.
-#pragma omp parallel for schedule(static) num_threads(threads_)
-    for (std::int64_t n = 0; n < grid_.stride; ++n)
-      for (int i = 0; i < Q; ++i) p[i * grid_.stride + n] = g[i];
-    time_ = 0;
-  }
-
-  void set_equilibrium(int x, int y, int z, double rho, std::array<double, 3> u) override {
-    double f[Q];
-    for (int i = 0; i < Q; ++i) f[i] = equilibrium<L>(i, rho, u.data());
-    write_cell(x, y, z, f);
-  }
-
-  CellMoments cell_moments(int x, int y, int z) const override {
-    check_interior(x, y, z, "cell_moments");
-    R g[Q];
-    gather(grid_.index(x, y, z), g);
-    return moments_of(g);
-  }
-
-  void read_cell(int x, int y, int z, double f[]) const override {
-    check_interior(x, y, z, "read_cell");
-    R g[Q];
-    gather(grid_.index(x, y, z), g);
-    for (int i = 0; i < Q; ++i) f[i] = double(g[i]) + L::w[i];
-  }
-
-  void write_cell(int x, int y, int z, const double f[]) override {
-    check_interior(x, y, z, "write_cell");
-    R g[Q];
-    for (int i = 0; i < Q; ++i) g[i] = R(f[i] - L::w[i]);
-    scatter(grid_.index(x, y, z), g);
-  }
-
-  void read_shifted_cell(int x, int y, int z, double g[]) const override {
-    check_interior(x, y, z, "read_shifted_cell");
-    R r[Q];
-    gather(grid_.index(x, y, z), r);
-    for (int i = 0; i < Q; ++i) g[i] = double(r[i]);
-  }
-
-  void write_shifted_cell(int x, int y, int z, const double g[]) override {
-    check_interior(x, y, z, "write_shifted_cell");
-    R r[Q];
-    for (int i = 0; i < Q; ++i) r[i] = R(g[i]);
-    scatter(grid_.index(x, y, z), r);
-  }
+  // Cell and field access (lattice_cell_access.h).
+  void initialise_equilibrium(double rho, std::array<double, 3> u) override;
+  void set_equilibrium(int x, int y, int z, double rho, std::array<double, 3> u) override;
+  CellMoments cell_moments(int x, int y, int z) const override;
+  void read_cell(int x, int y, int z, double f[]) const override;
+  void write_cell(int x, int y, int z, const double f[]) override;
+  void read_shifted_cell(int x, int y, int z, double g[]) const override;
+  void write_shifted_cell(int x, int y, int z, const double g[]) override;
 
   void set_body_force(std::array<double, 3> force) override {
     cfg_.body_force = force;
@@ -215,63 +171,10 @@ class LatticeImpl final : public Lattice {
     time_ = time;
   }
 
-  Fields fields() const override {
-    Fields out{grid_.nx, grid_.ny, grid_.nz, {}, {}, {}, {}};
-    const std::size_t n = std::size_t(grid_.nx) * grid_.ny * grid_.nz;
-    out.rho.assign(n, 1.0);
-    out.ux.assign(n, 0.0);
-    out.uy.assign(n, 0.0);
-    out.uz.assign(n, 0.0);
-    for (int z = 0; z < grid_.nz; ++z)
-      for (int y = 0; y < grid_.ny; ++y)
-        for (int x = 0; x < grid_.nx; ++x) {
-          const std::int64_t c = grid_.index(x, y, z);
-          if (flags_[c] != CellFlag::Fluid) continue;
-          R g[Q];
-          gather(c, g);
-          const CellMoments m = moments_of(g);
-          const std::size_t k = out.index(x, y, z);
-          out.rho[k] = m.rho;
-          out.ux[k] = m.u[0];
-          out.uy[k] = m.u[1];
-          out.uz[k] = m.u[2];
-        }
-    return out;
-  }
-
-  // The shifted populations summed apart from the rest mass (one per cell):
-  // their sum is small, so it keeps the digits a mass balance needs.
-  double total_mass() const override {
-    double deviation = 0.0;
-    long cells = 0;
-    for_each_fluid_cell([&](std::int64_t c) {
-      R g[Q];
-      gather(c, g);
-      for (int i = 0; i < Q; ++i) deviation += double(g[i]);
-      ++cells;
-    });
-    return double(cells) + deviation;
-  }
-
-  void add_uniform_density(double delta) override {
-    for_each_fluid_cell([&](std::int64_t c) {
-      R g[Q];
-      gather(c, g);
-      for (int i = 0; i < Q; ++i) g[i] += R(L::w[i] * delta);
-      scatter(c, g);
-    });
-  }
-
-  std::array<double, 3> total_momentum() const override {
-    std::array<double, 3> p{0.0, 0.0, 0.0};
-    for_each_fluid_cell([&](std::int64_t c) {
-      R g[Q];
-      gather(c, g);
-      for (int i = 0; i < Q; ++i)
-        for (int a = 0; a < 3; ++a) p[a] += L::c[i][a] * double(g[i]);
-    });
-    return p;
-  }
+  Fields fields() const override;
+  double total_mass() const override;
+  void add_uniform_density(double delta) override;
+  std::array<double, 3> total_momentum() const override;
 
   long fluid_cells() const override {
     ensure_geometry();
@@ -441,6 +344,7 @@ class LatticeImpl final : public Lattice {
 
 }  // namespace lbm::detail
 
+#include "lattice_cell_access.h"
 #include "lattice_geometry_pass.h"
 #include "lattice_partial_pass.h"
 #include "lattice_watchdog_pass.h"
