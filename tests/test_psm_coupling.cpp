@@ -40,14 +40,16 @@ void one_cell_algebra() {
   const double rho = 1.0 + m0;
   const std::array<double, 3> us{0.03, -0.02, L::D == 3 ? 0.01 : 0.0};
   for (double b : {0.0, 0.37, 1.0}) {
-    lbm::PartialCell cell;
-    cell.solid = b;
-    for (int a = 0; a < 3; ++a) cell.solid_velocity[a] = b * us[a];
-    cell.solid_velocity2 = {b * us[0] * us[0], b * us[1] * us[1], b * us[2] * us[2],
-                            b * us[0] * us[1], b * us[0] * us[2], b * us[1] * us[2]};
+    lbm::PartialCells cell;
+    cell.cell = {0};
+    cell.fit_values();
+    cell.solid[0] = b;
+    for (int a = 0; a < 3; ++a) cell.solid_velocity[a][0] = b * us[a];
+    const double uu[6] = {us[0] * us[0], us[1] * us[1], us[2] * us[2], us[0] * us[1], us[0] * us[2], us[1] * us[2]};
+    for (int a = 0; a < 6; ++a) cell.solid_velocity2[a][0] = b * uu[a];
     double h[Q], f[Q];
     for (int i = 0; i < Q; ++i) h[i] = f[i] = g[i];
-    lbm::PartiallySaturated<L, double, lbm::BGK<L, double, true>>::collide(h, p, cell);
+    lbm::PartiallySaturated<L, double, lbm::BGK<L, double, true>>::collide(h, p, cell, 0);
     lbm::BGK<L, double, true>::collide(f, p);
     double m1, j1[3];
     moments(h, m1, j1);
@@ -58,7 +60,7 @@ void one_cell_algebra() {
       worst = std::max(worst, std::fabs(j1[a] - j0[a] - expected));
     }
     check_below(n + " B = " + std::to_string(b) + ": momentum change - [(1-B) F + B (rho u_s - j)]", worst, 1e-15);
-    check_near(n + " B = " + std::to_string(b) + ": reported rho", cell.rho, rho, 1e-15);
+    check_near(n + " B = " + std::to_string(b) + ": reported rho", cell.rho[0], rho, 1e-15);
     if (b == 0.0) {
       double d = 0.0;
       for (int i = 0; i < Q; ++i) d = std::max(d, std::fabs(h[i] - f[i]));
@@ -72,7 +74,8 @@ void one_cell_algebra() {
   }
 }
 
-std::unique_ptr<lbm::Lattice> lattice(lbm::Stencil s, lbm::Collision coll, std::array<double, 3> force) {
+std::unique_ptr<lbm::Lattice> lattice(lbm::Stencil s, lbm::Collision coll, std::array<double, 3> force,
+                                      lbm::Precision precision = lbm::Precision::Double) {
   lbm::Config cfg;
   cfg.stencil = s;
   cfg.nx = 20;
@@ -83,25 +86,25 @@ std::unique_ptr<lbm::Lattice> lattice(lbm::Stencil s, lbm::Collision coll, std::
   cfg.collision = coll;
   cfg.body_force = force;
   cfg.threads = 1;
+  cfg.precision = precision;
   return lbm::make_lattice(cfg);
 }
 
-void zero_weight_is_plain(lbm::Stencil s, lbm::Collision coll) {
-  auto a = lattice(s, coll, {2e-5, 0, 0}), b = lattice(s, coll, {2e-5, 0, 0});
+// In single precision the lattice collides a converted copy of the arrays.
+void zero_weight_is_plain(lbm::Stencil s, lbm::Collision coll, lbm::Precision precision = lbm::Precision::Double) {
+  auto a = lattice(s, coll, {2e-5, 0, 0}, precision), b = lattice(s, coll, {2e-5, 0, 0}, precision);
   const lbm::Config& cfg = a->config();
   for (auto* l : {a.get(), b.get()})
     for (int z = 0; z < cfg.nz; ++z)
       for (int y = 0; y < cfg.ny; ++y)
         for (int x = 0; x < cfg.nx; ++x)
           l->set_equilibrium(x, y, z, 1.0 + 0.01 * std::sin(x + 2 * y), {0.02 * std::cos(y + z), 0.01, 0.0});
-  std::vector<lbm::PartialCell> cells;
+  lbm::PartialCells cells;
   for (int z = 0; z < cfg.nz; ++z)
     for (int y = 0; y < cfg.ny; ++y)
-      for (int x = (y % 3); x < cfg.nx; x += 2) {  // every other cell: intervals and list interleave
-        lbm::PartialCell c;
-        c.cell = b->cell_index(x, y, z);
-        cells.push_back(c);
-      }
+      for (int x = (y % 3); x < cfg.nx; x += 2)  // every other cell: intervals and list interleave
+        cells.cell.push_back(b->cell_index(x, y, z));
+  cells.fit_values();
   b->set_partial_cells(&cells);
   a->step(10);
   b->step(10);
@@ -113,8 +116,10 @@ void zero_weight_is_plain(lbm::Stencil s, lbm::Collision coll) {
         b->read_cell(x, y, z, f2);
         for (int i = 0; i < a->q(); ++i) d = std::max(d, std::fabs(f1[i] - f2[i]));
       }
-  check_below(std::string(lbm::to_string(s)) + " " + lbm::to_string(coll) + ": B = 0 cells against the plain kernel",
-              d, 1e-13);
+  const bool single = precision == lbm::Precision::Single;
+  check_below(std::string(lbm::to_string(s)) + " " + lbm::to_string(coll) + (single ? ", single" : "") +
+                  ": B = 0 cells against the plain kernel",
+              d, single ? 1e-6 : 1e-13);
   check_near("fluid cells counted with the listed ones", double(b->fluid_cells()), double(a->fluid_cells()), 0.0);
 }
 
@@ -194,8 +199,9 @@ void conservation(lbm::Stencil s) {
 
 void bad_lists() {
   auto lat = lattice(lbm::Stencil::D2Q9, lbm::Collision::BGK, {0, 0, 0});
-  std::vector<lbm::PartialCell> cells(1);
-  cells[0].cell = lat->cell_index(3, -1, 0);  // the wall's ghost row
+  lbm::PartialCells cells;
+  cells.cell = {lat->cell_index(3, -1, 0)};  // the wall's ghost row
+  cells.fit_values();
   bool thrown = false;
   try {
     lat->set_partial_cells(&cells);
@@ -204,8 +210,8 @@ void bad_lists() {
     std::printf("refused: %s\n", e.what());
   }
   check_true("a wall cell is refused", thrown);
-  cells.assign(2, lbm::PartialCell{});
-  cells[0].cell = cells[1].cell = lat->cell_index(3, 4, 0);
+  cells.cell = {lat->cell_index(3, 4, 0), lat->cell_index(3, 4, 0)};
+  cells.fit_values();
   thrown = false;
   try {
     lat->set_partial_cells(&cells);
@@ -214,6 +220,17 @@ void bad_lists() {
     std::printf("refused: %s\n", e.what());
   }
   check_true("a cell listed twice is refused", thrown);
+  cells.cell = {lat->cell_index(3, 4, 0), lat->cell_index(4, 4, 0)};
+  cells.fit_values();
+  cells.momentum[1].pop_back();
+  thrown = false;
+  try {
+    lat->set_partial_cells(&cells);
+  } catch (const std::invalid_argument& e) {
+    thrown = true;
+    std::printf("refused: %s\n", e.what());
+  }
+  check_true("arrays of another length than the cell list are refused", thrown);
 }
 
 }  // namespace
@@ -223,6 +240,7 @@ int main() {
   one_cell_algebra<lbm::D3Q19>();
   for (auto s : {lbm::Stencil::D2Q9, lbm::Stencil::D3Q19}) {
     for (auto c : {lbm::Collision::BGK, lbm::Collision::TRT}) zero_weight_is_plain(s, c);
+    zero_weight_is_plain(s, lbm::Collision::BGK, lbm::Precision::Single);
     galilean(s);
     conservation(s);
   }

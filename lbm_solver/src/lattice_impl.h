@@ -122,7 +122,7 @@ class LatticeImpl final : public Lattice {
   void set_moving_links(std::vector<MovingLink>* links) override { moving_ = links; }
 
   // The partially saturated cells of the coming steps (lattice_partial_pass.h).
-  void set_partial_cells(std::vector<PartialCell>* cells) override;
+  void set_partial_cells(PartialCells* cells) override;
 
   void step(long n) override {
     for (long s = 0; s < n; ++s) {
@@ -142,7 +142,7 @@ class LatticeImpl final : public Lattice {
       else run_kernel<true>();
       const Clock::time_point t_partial = Clock::now();
       if (partial_ && !partial_->empty()) {
-        partial_arrays_.load(*partial_);
+        partial_arrays_.load(*partial_);  // single precision only
         if (time_ % 2 == 0) run_partial_kernel<false>();
         else run_partial_kernel<true>();
         partial_arrays_.store(*partial_);
@@ -233,7 +233,7 @@ class LatticeImpl final : public Lattice {
     for (const Interval& iv : intervals_)
       for (int x = 0; x < iv.length; ++x) f(iv.start + x);
     if (partial_)
-      for (const PartialCell& pc : *partial_) f(pc.cell);
+      for (const std::int64_t c : partial_->cell) f(c);
   }
 
   void mark_row_dirty(int y, int z) {
@@ -268,7 +268,7 @@ class LatticeImpl final : public Lattice {
   void partial_kernel() {
     aa_partial_runs<L, R, PartiallySaturated<L, R, Coll>, Odd>(pops_.get(), grid_.stride, offset_,
                                                                partial_arrays_.runs(), params_,
-                                                               partial_arrays_.view(), threads_);
+                                                               partial_arrays_.view(*partial_), threads_);
   }
   template <class Coll, bool Odd>
   void kernel() {
@@ -330,7 +330,7 @@ class LatticeImpl final : public Lattice {
   bool all_rows_dirty_ = true;
   std::vector<StaticLink> wall_links_;
   std::vector<MovingLink>* moving_ = nullptr;
-  std::vector<PartialCell>* partial_ = nullptr;
+  PartialCells* partial_ = nullptr;
   std::vector<std::uint8_t> partial_mask_;  // 1 for the cells of *partial_
   std::vector<std::int64_t> partial_marked_;
   PartialCellArrays<R> partial_arrays_;

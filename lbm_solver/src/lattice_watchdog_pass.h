@@ -76,12 +76,12 @@ inline void LatticeImpl<L, R>::check_stability() const {
     }
   }
   if (partial_)
-    for (const PartialCell& pc : *partial_) {
+    for (const std::int64_t c : partial_->cell) {
       int kind;
       double value;
-      examine(pc.cell, kind, value);
-      if (kind != 0 && (bad_cell < 0 || worse(kind, value, pc.cell, bad_kind, bad_value, bad_cell))) {
-        bad_cell = pc.cell;
+      examine(c, kind, value);
+      if (kind != 0 && (bad_cell < 0 || worse(kind, value, c, bad_kind, bad_value, bad_cell))) {
+        bad_cell = c;
         bad_kind = kind;
         bad_value = value;
       }

@@ -20,7 +20,7 @@
 // each link's outgoing population (MovingLink::f_out) to compute the
 // momentum exchange (see momentum_exchange.h). Or, with partially saturated
 // cells, leave every cell fluid and hand the cells particles overlap to
-// set_partial_cells() (PartialCell). Cell flag changes and
+// set_partial_cells() (PartialCells). Cell flag changes and
 // populations of single cells (for refilling uncovered cells) are exposed
 // through set_flag(), cell_moments(), read_cell() and write_cell().
 #pragma once
@@ -119,22 +119,35 @@ struct MovingLink {
   std::int64_t behind = -1;
 };
 
-// A partially saturated cell (Noble & Torczynski 1998): a fluid cell that
-// particles cover in part. The lattice collides it with the blended operator
-// of psm_collision.h instead of the fluid's own, from the particles'
-// weights summed over the particles s sharing the cell, B = sum_s B_s
-// (0 < B <= 1), and their velocities u_s at the cell centre through the
-// first two moments sum_s B_s u_s and sum_s B_s u_s u_s, which is all the
-// solid term needs. After step() it holds the cell's density and momentum
-// before the collision, from which the coupling takes each particle's share
-// of the force, B_s (sum_i f_i c_i - rho u_s) (psm_coupling.h).
-struct PartialCell {
-  std::int64_t cell;  // padded index of an interior fluid cell
-  double solid = 0.0;
-  std::array<double, 3> solid_velocity{0.0, 0.0, 0.0};
-  std::array<double, 6> solid_velocity2{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};  // xx yy zz xy xz yz
-  double rho = 1.0;
-  std::array<double, 3> momentum{0.0, 0.0, 0.0};
+// The partially saturated cells of a step (Noble & Torczynski 1998), as
+// arrays with one entry per cell: fluid cells that particles cover in part.
+// The lattice collides them with the blended operator of psm_collision.h
+// instead of the fluid's own, from the particles' weights summed over the
+// particles s sharing the cell, B = sum_s B_s (0 < B <= 1), and their
+// velocities u_s at the cell centre through the first two moments
+// sum_s B_s u_s and sum_s B_s u_s u_s, which is all the solid term needs.
+// After step() rho and momentum hold each cell's density and momentum before
+// the collision, from which the coupling takes each particle's share of the
+// force, B_s (sum_i f_i c_i - rho u_s) (psm_coupling.h). Arrays, so that the
+// kernel reads and writes them with unit stride, as the coupling fills them.
+struct PartialCells {
+  std::vector<std::int64_t> cell;  // padded index of an interior fluid cell
+  std::vector<double> solid;       // B
+  std::array<std::vector<double>, 3> solid_velocity;   // sum_s B_s u_s
+  std::array<std::vector<double>, 6> solid_velocity2;  // sum_s B_s u_s u_s: xx yy zz xy xz yz
+  std::vector<double> rho;                             // out
+  std::array<std::vector<double>, 3> momentum;         // out: sum_i f_i c_i
+  std::size_t size() const { return cell.size(); }
+  bool empty() const { return cell.empty(); }
+  // The value arrays as long as `cell`, zero (rho 1).
+  void fit_values() {
+    const std::size_t n = cell.size();
+    solid.assign(n, 0.0);
+    for (auto& v : solid_velocity) v.assign(n, 0.0);
+    for (auto& v : solid_velocity2) v.assign(n, 0.0);
+    rho.assign(n, 1.0);
+    for (auto& v : momentum) v.assign(n, 0.0);
+  }
 };
 
 // Macroscopic fields of the interior cells, index x + nx * (y + ny * z).
@@ -216,9 +229,11 @@ class Lattice {
   virtual void set_moving_links(std::vector<MovingLink>* links) = 0;
   // The partially saturated cells of the coming steps (nullptr: none), each
   // cell once. They leave the fluid intervals and are collided from the
-  // list; they stay Fluid for everything else (walls, fields, mass). The
-  // list is read and written by every step() until it is replaced.
-  virtual void set_partial_cells(std::vector<PartialCell>* cells) = 0;
+  // arrays; they stay Fluid for everything else (walls, fields, mass). The
+  // arrays are read and written by every step() until they are replaced;
+  // their values may change between steps, their cells only through
+  // another call.
+  virtual void set_partial_cells(PartialCells* cells) = 0;
   virtual void step(long n = 1) = 0;
   virtual long time() const = 0;
   virtual const StepTimings& timings() const = 0;

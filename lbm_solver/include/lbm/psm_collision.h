@@ -13,7 +13,7 @@
 // with the solid has no momentum to exchange: sum_i c_i Omega^s_i =
 // rho u_s - sum_i f_i c_i. It conserves mass exactly (sum_i Omega^s_i = 0).
 // sum_s B_s f^eq_i(rho, u_s) is linear in the moments sum_s B_s u_s and
-// sum_s B_s u_s u_s, so the cell needs only those (lattice.h, PartialCell),
+// sum_s B_s u_s u_s, so the cell needs only those (lattice.h, PartialCells),
 // however many particles share it.
 #pragma once
 
@@ -26,7 +26,7 @@
 namespace lbm {
 
 // The partially saturated cells of a step as arrays, one entry per cell
-// (the lattice's copy of its PartialCell list, in list order): the kernel
+// (PartialCells, or the lattice's single-precision copy of them): the kernel
 // runs over consecutive cells with unit-stride loads and stores, so it
 // vectorises as the fluid kernel does.
 template <class R>
@@ -94,18 +94,19 @@ struct PartiallySaturated {
     v.j[2][k] = j[2];
   }
 
-  // One cell given as its record (tests; the lattice uses the arrays).
-  static void collide(R g[], const CollisionParams<R>& p, PartialCell& cell) {
-    const R solid = R(cell.solid);
-    const R u1[3] = {R(cell.solid_velocity[0]), R(cell.solid_velocity[1]), R(cell.solid_velocity[2])};
-    R u2[6];
-    for (int a = 0; a < 6; ++a) u2[a] = R(cell.solid_velocity2[std::size_t(a)]);
+  // Entry k of the caller's arrays, one cell at a time (tests; the lattice
+  // sweeps runs of them through a view).
+  static void collide(R g[], const CollisionParams<R>& p, PartialCells& cells, std::size_t k) {
+    const R solid = R(cells.solid[k]);
+    R u1[3], u2[6];
+    for (int a = 0; a < 3; ++a) u1[a] = R(cells.solid_velocity[std::size_t(a)][k]);
+    for (int a = 0; a < 6; ++a) u2[a] = R(cells.solid_velocity2[std::size_t(a)][k]);
     R rho, j[3];
     const PartialCellView<R> v{&solid, {&u1[0], &u1[1], &u1[2]}, {&u2[0], &u2[1], &u2[2], &u2[3], &u2[4], &u2[5]},
                                &rho, {&j[0], &j[1], &j[2]}};
     collide(g, p, v, 0);
-    cell.rho = double(rho);
-    for (int a = 0; a < 3; ++a) cell.momentum[std::size_t(a)] = double(j[a]);
+    cells.rho[k] = double(rho);
+    for (int a = 0; a < 3; ++a) cells.momentum[std::size_t(a)][k] = double(j[a]);
   }
 };
 

@@ -59,7 +59,7 @@ class PartiallySaturatedCoupling final : public ResolvedCoupling {
 
   const PartialCouplingStats& stats() const { return stats_; }
   // The cells of the last map(), as handed to the lattice.
-  const std::vector<PartialCell>& cells() const { return cells_; }
+  const PartialCells& cells() const { return cells_; }
 
  private:
   // One particle's part of one cell.
@@ -79,15 +79,21 @@ class PartiallySaturatedCoupling final : public ResolvedCoupling {
   int dim_;
   double tau_;
   std::vector<Particle> particles_;
-  std::vector<PartialCell> cells_;
+  PartialCells cells_;
   std::vector<Share> shares_;
   std::vector<double> cell_eps_;          // per entry of cells_: sum of eps_s
   std::vector<std::int32_t> cell_slot_;   // per padded cell: its entry in cells_, or -1
   std::vector<HydroLoad> loads_;
   PartialCouplingStats stats_;
-  // Per row (y + ny z) the x range the particles reached, and per padded
-  // cell the fractions summed over them (zero again once listed).
-  std::vector<int> row_lo_, row_hi_;
+  // Per particle and row (y + ny z) the x range of its cells, and per
+  // padded cell the fractions summed over the particles (zero again once
+  // listed); the spans sorted by row, and where each row's begin.
+  struct RowSpan {
+    std::int32_t row;
+    int lo, hi;
+  };
+  std::vector<RowSpan> spans_, sorted_spans_;
+  std::vector<std::size_t> span_start_, span_next_;
   std::vector<double> eps_sum_;
   DiskCellFractions disk_;  // 2D: the box's corner areas, shared between cells
 };
