@@ -91,6 +91,15 @@ void FixLbMbb::build_lattice()
     if (walled && !options_.fluid_weight) {
       buoyancy_gravity_[a] = options_.gravity[a];
     } else if (walled) {
+      // With partially saturated cells the fluid inside a particle moves
+      // with it and cannot stratify, so the resolved hydrostatic pressure
+      // does not push on the particle: it would settle without buoyancy.
+      if (options_.coupling == lbdem::LbMbbOptions::Coupling::PartiallySaturated)
+        fail(format("coupling psm with gravity (%g m/s^2 along %c, a walled axis) and fluid_weight yes: the fluid "
+                    "inside a partially saturated particle cannot stratify, so the fluid's hydrostatic pressure "
+                    "gives the particle no buoyancy and it would settle far too fast; use fluid_weight no (the "
+                    "fluid weightless and the particles' buoyancy given them, exact for the hydrostatic part)",
+                    options_.gravity[a], "xyz"[a]));
       lattice_force_[a] += units_->force_density_to_lattice(options_.rho * options_.gravity[a]);
     } else {
       balanced_gravity_[a] = buoyancy_gravity_[a] = options_.gravity[a];

@@ -20,6 +20,13 @@ tolerance: the partially saturated sphere's hydrodynamic radius is also
 uncertain by a fraction of a cell (its solid fraction is exact, but the
 blended collision lets some flow through the surface cells, more so at
 small tau).
+Full mode also sweeps tau (0.55 to 2; dt_LBM = (tau - 1/2) dx^2 / (3 nu),
+so the sphere's physical settling is the same) at N = 50, r = 5 with both
+couplings, each run for the same number of box-scale relaxation times as
+the quick case: the partially saturated weight B(eps, tau) grows with tau,
+and the bounce-back's wall position moves with tau (BGK's viscosity-
+dependent slip). These are comparisons (the error of each coupling against
+the same reference, in a table and a figure), not part of the verdict.
 Also checked (consistency): the run has settled (the velocity changed by
 less than 1 % over the last fifth of the run: the box-scale flow's start-up
 has decayed to e^-5.9 = 0.3 % of itself), and the held hydrodynamic force
@@ -57,6 +64,70 @@ def periodic_factor(r, N):
     return 1 - 1.7601 * chi + chi ** 3 - 1.5593 * chi ** 6 + 3.9799 * chi ** 8 - 3.0734 * chi ** 10
 
 
+TAU_SWEEP = (0.55, 0.65, 0.8, 1.0, 1.5, 2.0)
+
+
+def run_settling(a, wd, N, r, steps, coupling, tau=TAU):
+    """One run's (LBM step, u, F) series and wall seconds; raises if incomplete."""
+    every = min(100, max(1, steps // 80))  # 100 for the main cases
+    _, wall = common.run_lbdem(a.lbdem, DECK, wd, dict(N=N, r=r, steps=steps, every=every, tau=tau,
+                               out="series.txt", method=coupling), "a2 done", a.reuse)
+    data = np.loadtxt(os.path.join(wd, "series.txt"), comments="#", ndmin=2)
+    if data.shape[0] < 20 or data[-1, 0] < steps or not np.all(np.isfinite(data)):
+        raise RuntimeError("series incomplete or not finite")
+    return data, wall
+
+
+def terminal_velocity(u):
+    n_end = max(1, len(u) // 20)
+    return u[-n_end:].mean(), n_end
+
+
+def tau_sweep(a, res, out, couplings):
+    """U / U_ref at N = 50, r = 5 against tau, per coupling (comparisons)."""
+    N, r, rows = 50, 5, []
+    for tau in TAU_SWEEP:
+        nu_lat = (tau - 0.5) / 3
+        # As many relaxation times N^2 / (4 pi^2 nu) as the quick case's 8000 steps at tau = 0.65.
+        steps = int(round(8000 * NU_LAT / nu_lat))
+        # Stokes' law in lattice units at this tau: g_lat ~ dt^2, nu_lat ~ dt.
+        g_lat = G * (nu_lat * DX ** 2 / NU) ** 2 / DX
+        uref = 2.0 / 9.0 * (RHO_P / RHO_F - 1) * g_lat * r ** 2 / nu_lat * periodic_factor(r, N)
+        for coupling in couplings:
+            wd = os.path.join(out, "runs", "tau%g_N%d_r%d_%s" % (tau, N, r, coupling))
+            try:
+                data, wall = run_settling(a, wd, N, r, steps, coupling, tau)
+            except Exception as e:
+                res.fail("tau = %g, %s run" % (tau, coupling), str(e))
+                continue
+            U, _ = terminal_velocity(data[:, 1])
+            rows.append((tau, coupling, steps, U / uref, wall))
+            res.check("tau sweep, N = %d, r = %d, tau = %g, %s: U / U_ref" % (N, r, tau, coupling),
+                      "%.4f" % (U / uref), "1", "0.10", abs(U / uref - 1) < 0.10, kind="comparison",
+                      detail="U = %.4e, U_ref = %.4e (lattice), %d LBM steps" % (U, uref, steps),
+                      model="the quick case's tolerance, for comparison")
+    with open(os.path.join(out, "a2_tau_sweep.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["tau", "coupling", "lbm_steps", "U_over_U_ref", "wall_s"])
+        for row in rows:
+            w.writerow(["%.6g" % x if isinstance(x, float) else x for x in row])
+    if rows:
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        for coupling in couplings:
+            pts = [(t, v) for t, m, _, v, _ in rows if m == coupling]
+            if pts:
+                ax.plot(*zip(*pts), "o-", label=coupling)
+        ax.axhline(1, c="k", lw=0.8)
+        ax.set_xlabel("tau"); ax.set_ylabel("U / U_ref (Stokes x periodic factor)")
+        ax.set_title("Settling sphere, N = %d, r = %d: error against tau" % (N, r)); ax.legend()
+        fig.tight_layout(); fig.savefig(os.path.join(out, "a2_tau_sweep.png"), dpi=110)
+        res.figure("a2_settling/a2_tau_sweep.png", "Terminal velocity over its reference against the "
+                   "relaxation time, both couplings (N = 50, r = 5).")
+        lines = ["| tau | coupling | LBM steps | U / U_ref | run [s] |", "|---|---|---|---|---|"]
+        lines += ["| %g | %s | %d | %.4f | %.0f |" % row for row in rows]
+        res.note("Tau sweep (N = 50, r = 5; the same physical case, dt_LBM from tau):\n\n" + "\n".join(lines))
+
+
 def main():
     a = common.parse_args()
     out = os.path.join(a.out, "a2_settling")
@@ -73,17 +144,12 @@ def main():
         wd = os.path.join(out, "runs", "N%d_r%d%s" % (N, r, "" if coupling == "mbb" else "_" + coupling))
         label = "N = %d, r = %d, %s" % (N, r, coupling)
         try:
-            _, wall = common.run_lbdem(a.lbdem, DECK, wd, dict(N=N, r=r, steps=steps, every=100,
-                                       out="series.txt", method=coupling), "a2 done", a.reuse)
-            data = np.loadtxt(os.path.join(wd, "series.txt"), comments="#", ndmin=2)
-            if data.shape[0] < 20 or data[-1, 0] < steps or not np.all(np.isfinite(data)):
-                raise RuntimeError("series incomplete or not finite")
+            data, wall = run_settling(a, wd, N, r, steps, coupling)
         except Exception as e:
             res.fail(label + " run", str(e))
             continue
         t, u, F = data[:, 0], data[:, 1], data[:, 2]
-        n_end = max(1, len(t) // 20)
-        U = u[-n_end:].mean()
+        U, n_end = terminal_velocity(u)
         i5 = int(0.8 * len(t))
         drift = abs(u[-1] - u[i5]) / abs(u[-1])
         V = 4.0 / 3.0 * math.pi * (r * DX) ** 3
@@ -155,6 +221,9 @@ def main():
              "with time constant N^2 / (4 pi^2 nu) = %s LBM steps." % (
                  G_LAT, " / ".join("%.0f" % (N ** 2 / (4 * math.pi ** 2 * NU_LAT)) for N in
                                    sorted(set(c[0] for c in cases)))))
+    # A2_TAU_SWEEP=0 leaves the sweep out of a full run.
+    if a.mode == "full" and os.environ.get("A2_TAU_SWEEP", "1") != "0":
+        tau_sweep(a, res, out, couplings)
     return 0 if res.write() else 1
 
 

@@ -80,6 +80,13 @@ measured u_max with its tolerance. Lubrication acts within lub_cutoff = 1 dx
 of the wall, after u_max: the check there (consistency, no tolerance) is
 that it slows the last approach, the 0.05 s mean velocity when the gap
 closes through dx / 4 being lower with it than without.
+Full mode runs the fast configuration with the partially saturated cells
+as well (coupling psm), at d = 7.5 and 15 cells, each judged by the same
+error model with e_num from that pair (twice the change at d = 7.5, the
+change at d = 15, as the bounce-back's from U_STUDY). The paper's set-up,
+the fluid with its weight, is refused with psm (fix lb/mbb stops): the
+fluid inside a partially saturated sphere moves with it and cannot
+stratify, so the resolved hydrostatic pressure gives it no buoyancy.
 A2B_VARIANTS=_fast,_d15 (run-folder suffixes, "paper" for the first) runs
 some variants only; A2B_STORED=_d15 takes those variants' trajectories from
 the a2b_trajectories.csv already in the report folder (a previous pass,
@@ -115,18 +122,32 @@ CSV_INTERVAL = 1.6e-3    # [s] sampling of a2b_trajectories.csv
 FAST_TAU = 0.8
 FAST_LATTICE_SPEED = 0.05    # u_inf in lattice units, at most
 FAST = dict(weight="no", coupling="exchange galilean particle_boundary linear")
+FAST_PSM = dict(weight="no", coupling="coupling psm")
 VARIANTS = [("d = 7.5 cells", "", 2e-3, 1.6e-4, "yes", {}),
             ("d = 7.5 cells, no lubrication", "_nolub", 2e-3, 1.6e-4, "no", {}),
             ("d = 15 cells", "_d15", 1e-3, 8e-5, "yes", {}),
-            ("d = 7.5 cells, weightless fluid, long dt_LBM", "_fast", 2e-3, None, "yes", FAST)]
+            ("d = 7.5 cells, weightless fluid, long dt_LBM", "_fast", 2e-3, None, "yes", FAST),
+            ("d = 7.5 cells, weightless fluid, long dt_LBM, psm", "_fast_psm", 2e-3, None, "yes", FAST_PSM),
+            ("d = 15 cells, weightless fluid, long dt_LBM, psm", "_fast_psm_d15", 1e-3, None, "yes", FAST_PSM)]
+# The partially saturated variants' resolution pair (their e_num, below).
+PSM_PAIR = {"_fast_psm": "_fast_psm_d15", "_fast_psm_d15": "_fast_psm"}
 SMOOTH = 0.05
 RADIUS = 7.5e-3
 
 
-def e_num(name, dx):
-    """The discretisation error of u_max (fraction): first order in dx, from U_STUDY."""
-    u75, u15 = U_STUDY[name]
-    return 2 * (u15 - u75) / u75 if dx > 1.5e-3 else (u15 - u75) / u15
+def e_num(name, dx, suffix="", measured=None):
+    """The discretisation error of u_max (fraction): first order in dx, from the bounce-back's
+    resolution study (U_STUDY) or, for the partially saturated cells, from their own pair of
+    runs in this pass (`measured`: u_max by (oil, suffix))."""
+    if suffix in PSM_PAIR:
+        pair = (measured or {}).get((name, PSM_PAIR[suffix]))
+        if pair is None:
+            return float("nan")    # the other resolution did not run: not judged
+        own = measured[(name, suffix)]
+        u75, u15 = (own, pair) if dx > 1.5e-3 else (pair, own)
+    else:
+        u75, u15 = U_STUDY[name]
+    return 2 * abs(u15 - u75) / u75 if dx > 1.5e-3 else abs(u15 - u75) / u15
 
 
 def digitised():
@@ -188,7 +209,7 @@ def stored_trajectories(out):
 
 
 def run_variant(a, res, out, variant, oil, stored):
-    """Runs (or reuses) one oil in one variant; returns its row and trajectory, or None."""
+    """Runs (or reuses) one oil in one variant; returns its measurement, or None."""
     label, suffix, dx, dt, lub, extra = variant
     name, rho, mu, re_inf, u_inf, u_meas = oil
     if dt is None:  # tau = FAST_TAU, dt = (tau - 1/2) dx^2 / (3 nu), unless that is too fast on the lattice
@@ -220,8 +241,21 @@ def run_variant(a, res, out, variant, oil, stored):
     wm, n = smoothed(t, w)
     umax = -wm[gap[n - 1:] > RADIUS].min()     # before the last radius above the wall
     spike = -w[gap < RADIUS].min() if np.any(gap < RADIUS) else float("nan")
+    return dict(variant=variant, oil=oil, tau=tau, tag=tag, origin=origin, t=t, gap=gap, w=w, wall=wall,
+                umax=umax, spike=spike)
+
+
+def judge(res, m, measured):
+    """The checks of one run (run_variant's measurement); returns its row and trajectory."""
+    label, suffix, dx, _, _, _ = m["variant"]
+    name, rho, mu, re_inf, u_inf, u_meas = m["oil"]
+    t, gap, w, umax, spike, tau, tag, origin, wall = (m[k] for k in ("t", "gap", "w", "umax", "spike", "tau",
+                                                                    "tag", "origin", "wall"))
     re = rho * umax * 2 * RADIUS / mu
-    en, ez = e_num(name, dx), noise(t, gap, w, umax)
+    en, ez = e_num(name, dx, suffix, measured), noise(t, gap, w, umax)
+    if en != en:
+        res.fail("%s: u_max" % tag, "the other resolution of the pair (e_num) did not run")
+        return None
     tol = (en ** 2 + E_EXP ** 2 + ez ** 2) ** 0.5
     res.check("%s: u_max / measured maximum" % tag, "%.4f" % (umax / u_meas), "1 (u_max %.4g m/s)" % u_meas,
               "%.3f" % tol, abs(umax / u_meas - 1) < tol,
@@ -353,13 +387,18 @@ def main():
     spread = renderings_spread(curves)
     if abs(spread - E_EXP) > 0.001:    # the error model's e_exp is this spread
         res.fail("e_exp", "the digitised curves give %.4f, the error model states %.3f" % (spread, E_EXP))
-    rows, traj = [], {}
+    rows, traj, runs = [], {}, []
     for variant in variants:
         for oil in oils:
-            done = run_variant(a, res, out, variant, oil, stored if variant[1] in from_store else None)
-            if done:
-                rows.append(done[0])
-                traj[(oil[0], variant[0])] = done[1]
+            m = run_variant(a, res, out, variant, oil, stored if variant[1] in from_store else None)
+            if m:
+                runs.append(m)
+    measured = {(m["oil"][0], m["variant"][1]): m["umax"] for m in runs}
+    for m in runs:
+        done = judge(res, m, measured)
+        if done:
+            rows.append(done[0])
+            traj[(m["oil"][0], m["variant"][0])] = done[1]
     check_lubrication(res, traj)
     with open(os.path.join(out, "a2b_ten_cate.csv"), "w", newline="") as f:
         w_ = csv.writer(f)

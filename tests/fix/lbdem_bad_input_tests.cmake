@@ -168,6 +168,10 @@ lbdem_deck_test(lbdem_bad_opt_coupling_unknown ${bad_decks}/in.channel failure P
 lbdem_deck_test(lbdem_bad_warned_psm_with_refill ${bad_decks}/in.channel success PATTERNS
   "WARNING: Fix lb/mbb: coupling psm: refill, exchange belong to the bounce-back coupling \\(coupling mbb\\) and have no effect"
   VARS args "${bad_base} tau 1.1 coupling psm refill eq_neq exchange galilean" steps 1)
+#: lbdem_bad_psm_fluid_weight | coupling psm with the fluid's weight along a walled axis (no buoyancy would reach the particles) | coupling, fluid_weight, gravity
+lbdem_deck_test(lbdem_bad_psm_fluid_weight ${lbdem_decks}/in.weightless_fluid failure PATTERNS
+  "coupling psm with gravity \\(-9.81 m/s\\^2 along y, a walled axis\\) and fluid_weight yes: the fluid inside a partially saturated particle cannot stratify"
+  VARS weight yes extra "coupling psm")
 #: lbdem_bad_opt_refill_unknown | an unknown refill method | refill
 lbdem_deck_test(lbdem_bad_opt_refill_unknown ${bad_decks}/in.channel failure PATTERNS
   "refill 'neq' is not known \\(eq or eq_neq\\)" VARS args "${bad_base} tau 1.1 refill neq")
