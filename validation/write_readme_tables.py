@@ -128,8 +128,26 @@ def cell(text):
 
 # ---------------------------------------------------------------- validation/README.md
 
+def a2_rows(coupling):
+    """A2's main cases of one coupling (rows without a coupling column are the bounce-back's)."""
+    return [r for r in read_csv(REPORT, "a2_settling", "a2_terminal_velocity.csv")
+            if r.get("coupling", "mbb") == coupling]
+
+
+def tau_sweep_text():
+    """The A2 tau sweep in one clause, or "" where it did not run."""
+    path = os.path.join(REPORT, "a2_settling", "a2_tau_sweep.csv")
+    if not os.path.exists(path):
+        return ""
+    rows = read_csv(REPORT, "a2_settling", "a2_tau_sweep.csv")
+    by = {m: [(float(r["tau"]), float(r["U_over_U_ref"])) for r in rows if r["coupling"] == m] for m in ("mbb", "psm")}
+    return ("; against tau (N = 50, r = 5, tau %s): mbb %s, psm %s (`a2_tau_sweep.csv`)" % (
+        " / ".join("%g" % t for t, _ in by["mbb"]), " / ".join("%.3f" % v for _, v in by["mbb"]),
+        " / ".join("%.3f" % v for _, v in by["psm"])))
+
+
 def brief(res):
-    a2 = read_csv(REPORT, "a2_settling", "a2_terminal_velocity.csv")
+    a2, a2_psm = a2_rows("mbb"), a2_rows("psm")
     b = read_csv(REPORT, "a2b_ten_cate", "a2b_ten_cate.csv")
     zeros, eq = lift_zeros(), equilibria(res)
 
@@ -179,11 +197,15 @@ def brief(res):
                                       check(res, "a1_poiseuille", "^trt")["measured"])),
         bullet("A2 settling sphere (Table II, 100^3, tau 0.65): %s of Stokes' velocity corrected for the "
                "periodic images (Hasimoto 1959; Sangani & Acrivos 1982) for r = %s, tolerance 7 %% (the "
-               "paper's Table II is compared with unbounded Stokes and lies %s %% above ours)." % (
+               "paper's Table II is compared with unbounded Stokes and lies %s %% above ours)%s%s." % (
                    joined([float(r["U_over_U_ref"]) for r in a2], sep=" / "),
                    " / ".join(r["r"] for r in a2),
                    fmt_range([100 * (float(r["U_paper_tableII"]) / float(r["U_measured"]) - 1) for r in a2],
-                             0))),
+                             0),
+                   "; the partially saturated cells %s for r = %s" % (
+                       joined([float(r["U_over_U_ref"]) for r in a2_psm], sep=" / "),
+                       " / ".join(r["r"] for r in a2_psm)) if a2_psm else "",
+                   tau_sweep_text())),
         bullet("A2b ten Cate et al. (2002), a sphere settling onto the bottom of a closed box, against the "
                "maximum velocity measured in the box (ten Cate's Table 2 u_max, %s m/s, as waLBerla's "
                "benchmark carries it; Table 1's unbounded terminal velocity u_inf, %s m/s, beside it): "
@@ -192,7 +214,7 @@ def brief(res):
                "study, the spread between the two renderings of the measured maxima, the velocity noise); "
                "the time curves lie beside ten Cate's, digitised by others "
                "(`reference/ten_cate_2002_digitised.csv`, with sources); lubrication off %s and raises "
-               "the speed at impact %s times." % (
+               "the speed at impact %s times%s." % (
                    " / ".join("%.3f" % float(r["u_max_measured"]) for r in d75),
                    fmt_range([float(r["u_inf"]) for r in d75], 3),
                    joined([float(r["ratio"]) for r in d75], sep=" / "),
@@ -200,7 +222,8 @@ def brief(res):
                    joined([float(r["ratio"]) for r in d15], sep=" / "),
                    fmt_range([100 * float(r["tolerance"]) for r in d75], 1),
                    fmt_range([100 * float(r["tolerance"]) for r in d15], 1),
-                   "leaves u_max unchanged (to 4 digits)" if same else "changes u_max", fmt_range(peaks, 1))),
+                   "leaves u_max unchanged (to 4 digits)" if same else "changes u_max", fmt_range(peaks, 1),
+                   psm_a2b_text(b))),
         bullet("A3 single-disk migration (Fig. 14-15), from the lift on a held disk (`a3_lift.py`) and from "
                "free disks (`a3_migration.py`): the lift is Galilean invariant (laboratory over co-moving "
                "frame %.2f, in CI; its 30 %% is a regression bound, set after the measurement) and its zero, "
@@ -342,14 +365,27 @@ def regression_table(res):
     return "\n".join(L)
 
 
+def psm_a2b_text(b):
+    """A2b's partially saturated runs in one clause, or "" where they did not run."""
+    d75 = [r for r in b if r["variant"] == "d = 7.5 cells, weightless fluid, long dt_LBM, psm"]
+    d15 = [r for r in b if r["variant"] == "d = 15 cells, weightless fluid, long dt_LBM, psm"]
+    if not d75:
+        return ""
+    return ("; the partially saturated cells (the fast configuration: a weightless fluid, which psm needs) "
+            "give %s at d = 7.5 cells%s, tolerances %s %% from their own resolution pair" % (
+                joined([float(r["ratio"]) for r in d75], sep=" / "),
+                " and %s at d = 15" % joined([float(r["ratio"]) for r in d15], sep=" / ") if d15 else "",
+                fmt_range([100 * float(r["tolerance"]) for r in d75], 1)))
+
+
 def a2_sentence(res):
-    a2 = read_csv(REPORT, "a2_settling", "a2_terminal_velocity.csv")
+    a2, every = a2_rows("mbb"), a2_rows("mbb") + a2_rows("psm")
     return textwrap.fill(
-        "Every A2 run had settled (velocity change %s %% over the last fifth of the run) and its held drag "
-        "balanced the effective weight to %s %%. The paper's Table II lies %s %% above our values (ours / "
-        "Table II = %s)." % (
-            fmt_range([100 * float(r["drift_last20pct"]) for r in a2], 2),
-            fmt_range([100 * abs(1 - float(r["F_over_F_eff"])) for r in a2], 1),
+        "Every A2 run (both couplings) had settled (velocity change %s %% over the last fifth of the run) and "
+        "its held drag balanced the effective weight to %s %%. The paper's Table II lies %s %% above our "
+        "bounce-back values (ours / Table II = %s)." % (
+            fmt_range([100 * float(r["drift_last20pct"]) for r in every], 2),
+            fmt_range([100 * abs(1 - float(r["F_over_F_eff"])) for r in every], 1),
             fmt_range([100 * (float(r["U_paper_tableII"]) / float(r["U_measured"]) - 1) for r in a2], 0),
             joined([float(r["U_measured"]) / float(r["U_paper_tableII"]) for r in a2])), 76)
 
@@ -553,7 +589,8 @@ def runtimes(res):
         "%.1f h without A2b's d = 15 runs." % (
             res["a1_poiseuille"]["run_seconds"], len(runs("a1_poiseuille")),
             res["a2_settling"]["run_seconds"], " / ".join("%.0f" % float(r["wall_s"]) for r in a2),
-            " / ".join(r["r"] for r in a2), res["a3_lift"]["run_seconds"],
+            " / ".join(r["r"] + ("" if r.get("coupling", "mbb") == "mbb" else " " + r["coupling"]) for r in a2),
+            res["a3_lift"]["run_seconds"],
             res["a3_migration"]["run_seconds"], len(eq), fmt_range([float(r["wall_s"]) for r in eq], 0),
             res["a2b_ten_cate"]["run_seconds"], len(b), " / ".join("%.0f" % x for x in d15),
             res["a3_independent"]["run_seconds"], len(ind), fmt_range([float(r["run [s]"]) for r in ind], 0),
