@@ -4,14 +4,18 @@
 
 The blocks (`<!-- BEGIN generated:NAME -->` ... `<!-- END generated:NAME -->`)
 of README.md and examples/dense_channel/README (scripts/write_main_job_docs.py,
-from examples/dense_channel/main_job_summary.txt), validation/README.md and
-validation/study/README.md (validation/write_readme_tables.py, from
-validation/report/ and validation/study/report_*/), benchmarks/README.md and
-the READMEs of benchmarks/stress, benchmarks/parallel and
-benchmarks/convergence (benchmarks/write_readme_tables.py, from
-benchmarks/results/ and validation/report/) and
-fix_lbm_coupling/doc/running.md (scripts/write_running_docs.py, from the
-same). The scripts that store results call this
+from examples/dense_channel/main_job_summary.txt), validation/README.md
+(validation/write_readme_tables.py, from validation/report/ and
+validation/study/report_*/), validation/study/README.md
+(validation/study/write_readme_tables.py, from validation/study/report_*/),
+benchmarks/README.md (benchmarks/write_readme_tables.py, from
+benchmarks/results/ and validation/report/), the READMEs of
+benchmarks/stress, benchmarks/parallel and benchmarks/convergence (the
+write_readme_tables.py beside each, from benchmarks/results/ and, for
+convergence, validation/report/) and fix_lbm_coupling/doc/running.md
+(scripts/write_running_docs.py, from the same). Each writer's module has a
+function files() that returns {path: {NAME: text}} for the files it owns.
+The scripts that store results call this
 (validation/run.sh full, run_study.py --publish, benchmarks/run_all.sh and
 the other benchmark drivers; scripts/main_job.sh calls its own writer).
 --check changes nothing, prints how each file
@@ -28,7 +32,9 @@ sys.path.insert(0, HERE)
 import generated_blocks  # noqa: E402
 
 WRITERS = ("scripts/write_main_job_docs.py", "validation/write_readme_tables.py",
-           "benchmarks/write_readme_tables.py", "scripts/write_running_docs.py")
+           "validation/study/write_readme_tables.py", "benchmarks/write_readme_tables.py",
+           "benchmarks/stress/write_readme_tables.py", "benchmarks/parallel/write_readme_tables.py",
+           "benchmarks/convergence/write_readme_tables.py", "scripts/write_running_docs.py")
 
 
 def load(rel):

@@ -9,12 +9,11 @@ benchmarks/coupling/run_split.sh, settling_convergence.csv from
 benchmarks/convergence/run_settling.sh, stress.csv and
 stress_paper_coupling.csv from benchmarks/stress/run_stress.sh) and
 validation/report/ (the A3 lift and migration cases), through the readers of
-benchmarks/write_readme_tables.py. scripts/write_generated_docs.py calls it
+benchmarks/bench_readme_common.py. scripts/write_generated_docs.py calls it
 with the other writers. --check changes nothing and exits 1 if the page
 differs from what this writes (scripts/check_generated_docs.sh). Standard
 library only.
 """
-import importlib.util
 import os
 import re
 import statistics
@@ -24,18 +23,11 @@ import textwrap
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
 import generated_blocks  # noqa: E402
+import bench_readme_common  # noqa: E402  (the readers of the results)
 
 PAGE = "fix_lbm_coupling/doc/running.md"
-
-
-def bench():
-    """benchmarks/write_readme_tables.py, for its readers of the results."""
-    path = os.path.join(ROOT, "benchmarks", "write_readme_tables.py")
-    spec = importlib.util.spec_from_file_location("benchmarks_write_readme_tables_for_running", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def fill(s, indent=""):
@@ -110,7 +102,7 @@ def settling(b):
 
 
 def files():
-    b = bench()
+    b = bench_readme_common
     return {PAGE: {"running-adaptive": adaptive(b), "running-mass": mass(b), "running-a3": a3(b),
                    "running-settling": settling(b)}}
 

@@ -211,7 +211,7 @@ LBDEM_LAUNCH="srun" {sys.executable} {os.path.abspath(__file__)} --preset {prese
 
 PUBLISHED = ("report.md", "cases.csv", "fit.json")
 # Presets whose published reports validation/README.md and validation/study/README.md quote
-# (validation/write_readme_tables.py).
+# (validation/write_readme_tables.py and validation/study/write_readme_tables.py).
 DOCUMENTED = ("full", "full_lab", "full_frame075", "reduced", "psm_lab", "psm_frame075")
 
 
