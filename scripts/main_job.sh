@@ -16,8 +16,9 @@ out=results/main
 rm -rf "$out"
 LBDEM_FRAME=${LBDEM_FRAME:-0.55} bash examples/dense_channel/run_case.sh "$out" 0.1 12 40 "${LBDEM_MAIN_STEPS:-150000}" 1
 echo "main job: picture $out/migration.png, summary $out/summary.txt"
-# The main job with its defaults: its summary is stored and the READMEs'
-# figures of it are written from that (scripts/write_main_job_docs.py).
+# The main job with its defaults: its summary is stored and every README
+# figure of it is written from that (scripts/write_generated_docs.py: the
+# main job's own blocks and the other READMEs that quote it).
 if [ -z "${LBDEM_MAIN_STEPS:-}${LBDEM_FRAME:-}" ] && [ "${LBDEM_ENGINE:-liggghts}" = liggghts ]; then
   stored=examples/dense_channel/main_job_summary.txt
   commit=$(git rev-parse --short HEAD 2>/dev/null || echo "not recorded")
@@ -26,6 +27,6 @@ if [ -z "${LBDEM_MAIN_STEPS:-}${LBDEM_FRAME:-}" ] && [ "${LBDEM_ENGINE:-liggghts
     commit="$commit with local changes"
   fi
   { cat "$out/summary.txt"; echo "run: $(date -u '+%Y-%m-%d %H:%M') UTC, commit $commit"; } > "$stored"
-  /usr/bin/python3 scripts/write_main_job_docs.py
+  /usr/bin/python3 scripts/write_generated_docs.py > /dev/null
   echo "main job: summary stored in $stored, README figures written from it"
 fi
