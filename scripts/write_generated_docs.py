@@ -17,7 +17,7 @@ convergence, validation/report/) and fix_lbm_coupling/doc/running.md
 function files() that returns {path: {NAME: text}} for the files it owns.
 The scripts that store results call this
 (validation/run.sh full, run_study.py --publish, benchmarks/run_all.sh and
-the other benchmark drivers; scripts/main_job.sh calls its own writer).
+the other benchmark drivers, scripts/main_job.sh).
 --check changes nothing, prints how each file
 differs and exits 1 if any does (scripts/check_generated_docs.sh, ctest
 docs_generated_up_to_date). Standard library only.
