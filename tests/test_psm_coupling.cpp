@@ -199,38 +199,17 @@ void conservation(lbm::Stencil s) {
 
 void bad_lists() {
   auto lat = lattice(lbm::Stencil::D2Q9, lbm::Collision::BGK, {0, 0, 0});
-  lbm::PartialCells cells;
-  cells.cell = {lat->cell_index(3, -1, 0)};  // the wall's ghost row
-  cells.fit_values();
-  bool thrown = false;
-  try {
-    lat->set_partial_cells(&cells);
-  } catch (const std::invalid_argument& e) {
-    thrown = true;
-    std::printf("refused: %s\n", e.what());
-  }
-  check_true("a wall cell is refused", thrown);
-  cells.cell = {lat->cell_index(3, 4, 0), lat->cell_index(3, 4, 0)};
-  cells.fit_values();
-  thrown = false;
-  try {
-    lat->set_partial_cells(&cells);
-  } catch (const std::invalid_argument& e) {
-    thrown = true;
-    std::printf("refused: %s\n", e.what());
-  }
-  check_true("a cell listed twice is refused", thrown);
-  cells.cell = {lat->cell_index(3, 4, 0), lat->cell_index(4, 4, 0)};
-  cells.fit_values();
-  cells.momentum[1].pop_back();
-  thrown = false;
-  try {
-    lat->set_partial_cells(&cells);
-  } catch (const std::invalid_argument& e) {
-    thrown = true;
-    std::printf("refused: %s\n", e.what());
-  }
-  check_true("arrays of another length than the cell list are refused", thrown);
+  auto refused = [&](const std::string& what, std::vector<std::int64_t> list, bool short_array) {
+    lbm::PartialCells cells;
+    cells.cell = std::move(list);
+    cells.fit_values();
+    if (short_array) cells.momentum[1].pop_back();
+    throws_naming(what, [&] { lat->set_partial_cells(&cells); }, {"lbm::Lattice::set_partial_cells"});
+  };
+  refused("a wall cell is refused", {lat->cell_index(3, -1, 0)}, false);  // the wall's ghost row
+  refused("a cell listed twice is refused", {lat->cell_index(3, 4, 0), lat->cell_index(3, 4, 0)}, false);
+  refused("arrays of another length than the cell list are refused",
+          {lat->cell_index(3, 4, 0), lat->cell_index(4, 4, 0)}, true);
 }
 
 }  // namespace
