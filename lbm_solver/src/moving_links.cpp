@@ -101,10 +101,7 @@ void ParticleCoupling::build_links_in(const std::vector<Particle>& particles, st
         MovingLink& link = out.links.emplace_back();
         link.cell = f;
         link.dir = i;
-        // The surface velocity v + omega x r at the boundary point.
-        link.velocity = {p.v[0] + p.omega[1] * arm[2] - p.omega[2] * arm[1],
-                         p.v[1] + p.omega[2] * arm[0] - p.omega[0] * arm[2],
-                         p.v[2] + p.omega[0] * arm[1] - p.omega[1] * arm[0]};
+        link.velocity = rigid_velocity(p, arm);  // at the boundary point
         link.q = q;
         if (q < 0.5) {  // only q < 1/2 interpolates with the cell behind
           // Behind a cell at a periodic or rank face lies a ghost: its

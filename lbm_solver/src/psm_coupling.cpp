@@ -53,10 +53,7 @@ void PartiallySaturatedCoupling::map(const std::vector<Particle>& particles) {
           if (eps <= 0.0) continue;
           const std::int64_t c = grid_.index(x, y, z);
           eps_sum_[std::size_t(c)] += eps;
-          const std::array<double, 3> u{p.v[0] + p.omega[1] * arm[2] - p.omega[2] * arm[1],
-                                        p.v[1] + p.omega[2] * arm[0] - p.omega[0] * arm[2],
-                                        p.v[2] + p.omega[0] * arm[1] - p.omega[1] * arm[0]};
-          shares_.push_back({c, -1, std::int32_t(k), eps, u, arm});
+          shares_.push_back({c, -1, std::int32_t(k), eps, rigid_velocity(p, arm.data()), arm});
         }
       }
   }

@@ -38,6 +38,15 @@ struct Particle {
   double radius = 0.0;
 };
 
+// The rigid-body velocity v + omega x r of particle p at the lever arm r
+// (a point minus its centre): the bounce-back links' surface velocity and
+// the partially saturated cells' solid velocity.
+inline std::array<double, 3> rigid_velocity(const Particle& p, const double r[3]) {
+  return {p.v[0] + p.omega[1] * r[2] - p.omega[2] * r[1],
+          p.v[1] + p.omega[2] * r[0] - p.omega[0] * r[2],
+          p.v[2] + p.omega[0] * r[1] - p.omega[1] * r[0]};
+}
+
 // Hydrodynamic impulse of one LBM step (= force in lattice units) and torque
 // about the particle centre.
 struct HydroLoad {
@@ -165,9 +174,7 @@ class ParticleCoupling final : public ResolvedCoupling {
   }
   std::array<double, 3> surface_velocity(const Particle& p, const std::array<double, 3>& at) const {
     const double r[3] = {at[0] - p.x[0], at[1] - p.x[1], dim_ == 3 ? at[2] - p.x[2] : 0.0};
-    return {p.v[0] + p.omega[1] * r[2] - p.omega[2] * r[1],
-            p.v[1] + p.omega[2] * r[0] - p.omega[0] * r[2],
-            p.v[2] + p.omega[0] * r[1] - p.omega[1] * r[0]};
+    return rigid_velocity(p, r);
   }
 
   void cover_cells(const std::vector<Particle>& particles);
